@@ -1,0 +1,54 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+\*---------------------------------------------------------------------------*/
+
+#include "granularProperties.H"
+#include "granularEntryChecks.H"
+#include "Time.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::wordList Foam::granularProperties::keywords
+({
+    "bodyForceDirection"
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::granularProperties::granularProperties(const objectRegistry& obr)
+:
+    IOdictionary
+    (
+        IOobject
+        (
+            "granularProperties",
+            obr.time().constant(),
+            obr,
+            IOobject::MUST_READ_IF_MODIFIED,
+            IOobject::NO_WRITE
+        )
+    ),
+    bodyForce_(false),
+    bodyForceDirection_(Zero)
+{
+    granularEntryChecks::checkKeywords(*this, keywords);
+
+    if (found("bodyForceDirection"))
+    {
+        const vector dir(get<vector>("bodyForceDirection"));
+        if (mag(dir) < SMALL)
+        {
+            FatalIOErrorInFunction(*this)
+                << "Entry 'bodyForceDirection' in dictionary " << name()
+                << " = " << dir << " has zero length." << nl
+                << "    allowed: any non-zero vector" << nl
+                << exit(FatalIOError);
+        }
+        bodyForce_ = true;
+        bodyForceDirection_ = dir/mag(dir);
+    }
+}
+
+
+// ************************************************************************* //

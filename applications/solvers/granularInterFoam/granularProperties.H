@@ -1,0 +1,86 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+Class
+    Foam::granularProperties
+
+Description
+    The solver-level switches of granularInterFoam, read from
+    constant/granularProperties.  Every keyword is checked: an unknown or
+    misspelled entry is an error.
+
+Usage
+    constant/granularProperties:
+    \verbatim
+        // Optional: apply the component of g along this direction as an
+        // explicit body force (periodic chute flows); see ghSplit.H
+        bodyForceDirection (1 0 0);
+    \endverbatim
+
+SourceFiles
+    granularProperties.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularProperties_H
+#define granularProperties_H
+
+#include "IOdictionary.H"
+#include "vector.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class granularProperties Declaration
+\*---------------------------------------------------------------------------*/
+
+class granularProperties
+:
+    public IOdictionary
+{
+    // Private Data
+
+        //- Body-force direction given
+        bool bodyForce_;
+
+        //- Unit vector of the body-force direction
+        vector bodyForceDirection_;
+
+
+public:
+
+    //- Keywords allowed in constant/granularProperties
+    static const wordList keywords;
+
+
+    // Constructors
+
+        //- Read constant/granularProperties of the mesh's time
+        explicit granularProperties(const objectRegistry& obr);
+
+
+    // Member Functions
+
+        //- True if part of g is applied as an explicit body force
+        bool bodyForce() const { return bodyForce_; }
+
+        //- Unit vector along which g is applied as a body force
+        const vector& bodyForceDirection() const
+        {
+            return bodyForceDirection_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,2 @@
+Info<< "Reading granularProperties\n" << endl;
+granularProperties granularProps(mesh);

@@ -1,0 +1,154 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+\*---------------------------------------------------------------------------*/
+
+#include "solutionGuard.H"
+#include "fvMesh.H"
+#include "Time.H"
+#include "fvcSurfaceIntegrate.H"
+#include <cmath>
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::solutionGuard::fail
+(
+    const word& fieldName,
+    const label celli,
+    const string& what
+) const
+{
+    const point pt =
+        (celli >= 0 && celli < mesh_.nCells()) ? mesh_.C()[celli] : point::max;
+
+    FatalErrorInFunction
+        << "Numerical trouble at time " << mesh_.time().timeName()
+        << " (time index " << mesh_.time().timeIndex() << "):" << nl
+        << "    field " << fieldName << ": " << what.c_str() << nl
+        << "    cell " << celli << " at " << pt
+        << " (processor " << Pstream::myProcNo() << ")" << nl
+        << "    The run is stopped; the last written time is intact."
+        << " Reduce deltaT/maxCo or check the case." << nl
+        << exit(FatalError);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::solutionGuard::solutionGuard
+(
+    const fvMesh& mesh,
+    const uniformDimensionedVectorField& g,
+    const scalar maxCo
+)
+:
+    mesh_(mesh),
+    maxU_(GREAT),
+    maxCourant_(10*max(maxCo, scalar(1)))
+{
+    const scalar L = mag(mesh.bounds().span());
+    const scalar magG = mag(g.value());
+    if (magG > SMALL)
+    {
+        maxU_ = 10*::sqrt(2*magG*L);
+    }
+
+    Info<< "solutionGuard: stop if |U| > " << maxU_
+        << ", Co > " << maxCourant_ << ", alpha outside ["
+        << -alphaTol_ << ", " << 1 + alphaTol_ << "] or non-finite values"
+        << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::solutionGuard::check
+(
+    const volVectorField& U,
+    const surfaceScalarField& phi,
+    const volScalarField& p_rgh,
+    const volScalarField& alpha
+) const
+{
+    // Local checks first; the reduction makes every rank stop together
+    label badCell = -1;
+    word badField;
+    string what;
+
+    const vectorField& Ui = U.primitiveField();
+    const scalarField& pi = p_rgh.primitiveField();
+    const scalarField& ai = alpha.primitiveField();
+
+    forAll(Ui, celli)
+    {
+        const scalar magU = mag(Ui[celli]);
+        if (!std::isfinite(magU) || magU > maxU_)
+        {
+            badCell = celli; badField = U.name();
+            OStringStream os;
+            os << "|U| = " << magU << " (limit " << maxU_ << ")";
+            what = os.str();
+            break;
+        }
+        if (!std::isfinite(pi[celli]))
+        {
+            badCell = celli; badField = p_rgh.name();
+            OStringStream os;
+            os << "value " << pi[celli];
+            what = os.str();
+            break;
+        }
+        if
+        (
+            !std::isfinite(ai[celli])
+         || ai[celli] < -alphaTol_ || ai[celli] > 1 + alphaTol_
+        )
+        {
+            badCell = celli; badField = alpha.name();
+            OStringStream os;
+            os << "value " << ai[celli] << " outside ["
+               << -alphaTol_ << ", " << 1 + alphaTol_ << "]";
+            what = os.str();
+            break;
+        }
+    }
+
+    const bool localBad = (badCell >= 0);
+    const bool anyBad = returnReduce(localBad, orOp<bool>());
+
+    if (anyBad)
+    {
+        if (localBad)
+        {
+            fail(badField, badCell, what);
+        }
+        else
+        {
+            // Wait for the failing rank's message, then stop
+            FatalErrorInFunction
+                << "Numerical trouble on another processor at time "
+                << mesh_.time().timeName() << exit(FatalError);
+        }
+    }
+
+    // Courant number of the step just taken
+    scalar CoNum = 0;
+    if (mesh_.nInternalFaces())
+    {
+        const scalarField sumPhi
+        (
+            fvc::surfaceSum(mag(phi))().primitiveField()
+        );
+        CoNum =
+            0.5*gMax(sumPhi/mesh_.V().field())*mesh_.time().deltaTValue();
+    }
+
+    if (!std::isfinite(CoNum) || CoNum > maxCourant_)
+    {
+        OStringStream os;
+        os << "Courant number " << CoNum << " > " << maxCourant_;
+        fail(U.name(), -1, os.str());
+    }
+}
+
+
+// ************************************************************************* //

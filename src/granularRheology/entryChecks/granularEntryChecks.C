@@ -1,0 +1,194 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+\*---------------------------------------------------------------------------*/
+
+#include "granularEntryChecks.H"
+#include "Switch.H"
+#include "IOstreams.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The single token of a mandatory entry, with a clear error otherwise
+const Foam::token& singleToken
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const char* expected
+)
+{
+    using namespace Foam;
+
+    const entry* eptr = dict.findEntry(key, keyType::LITERAL);
+
+    if (!eptr)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Missing entry '" << key << "' in dictionary "
+            << dict.name() << nl
+            << "    expected: " << expected << nl
+            << exit(FatalIOError);
+    }
+    if (eptr->isDict())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " is a sub-dictionary; expected: " << expected << nl
+            << exit(FatalIOError);
+    }
+
+    const ITstream& is = eptr->stream();
+    if (is.size() != 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " has " << is.size() << " tokens " << is
+            << "; expected a single " << expected << nl
+            << exit(FatalIOError);
+    }
+    return is[0];
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::granularEntryChecks::range::contains(scalar val) const
+{
+    if (!(val == val)) return false;   // NaN
+    const bool lowOk = lowerClosed_ ? val >= lower_ : val > lower_;
+    const bool highOk = upperClosed_ ? val <= upper_ : val < upper_;
+    return lowOk && highOk;
+}
+
+
+Foam::string Foam::granularEntryChecks::range::str() const
+{
+    OStringStream os;
+    os  << (lowerClosed_ ? "[" : "(") << lower_ << ", ";
+    if (upper_ >= GREAT) os << "inf)";
+    else os << upper_ << (upperClosed_ ? "]" : ")");
+    return os.str();
+}
+
+
+Foam::scalar Foam::granularEntryChecks::readScalar
+(
+    const dictionary& dict,
+    const word& key,
+    const range& allowed
+)
+{
+    const token& tok = singleToken(dict, key, "number");
+
+    if (!tok.isNumber())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " is '" << tok << "', not a number." << nl
+            << "    allowed range: " << allowed.str().c_str() << nl
+            << exit(FatalIOError);
+    }
+
+    const scalar val = tok.number();
+
+    if (!allowed.contains(val))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " = " << val << " is out of range." << nl
+            << "    allowed range: " << allowed.str().c_str() << nl
+            << exit(FatalIOError);
+    }
+    return val;
+}
+
+
+Foam::label Foam::granularEntryChecks::readLabel
+(
+    const dictionary& dict,
+    const word& key,
+    const range& allowed
+)
+{
+    const token& tok = singleToken(dict, key, "integer");
+
+    if (!tok.isLabel())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " is '" << tok << "', not an integer." << nl
+            << "    allowed range: " << allowed.str().c_str() << nl
+            << exit(FatalIOError);
+    }
+
+    const label val = tok.labelToken();
+
+    if (!allowed.contains(scalar(val)))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " = " << val << " is out of range." << nl
+            << "    allowed range: " << allowed.str().c_str() << nl
+            << exit(FatalIOError);
+    }
+    return val;
+}
+
+
+bool Foam::granularEntryChecks::readSwitch
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const token& tok = singleToken(dict, key, "switch (true|false)");
+
+    if (tok.isBool())
+    {
+        return tok.boolToken();
+    }
+    if (tok.isWord())
+    {
+        const Switch sw(tok.wordToken(), true);   // allowBad: test below
+        if (sw.valid())
+        {
+            return bool(sw);
+        }
+    }
+
+    FatalIOErrorInFunction(dict)
+        << "Entry '" << key << "' in dictionary " << dict.name()
+        << " is '" << tok << "', not a switch." << nl
+        << "    allowed: true|false|on|off|yes|no" << nl
+        << exit(FatalIOError);
+
+    return false;
+}
+
+
+void Foam::granularEntryChecks::checkKeywords
+(
+    const dictionary& dict,
+    const wordList& allowed
+)
+{
+    for (const entry& e : dict)
+    {
+        if (!allowed.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << e.keyword() << "' in dictionary "
+                << dict.name() << nl
+                << "    allowed entries: " << allowed << nl
+                << "    (a misspelled keyword is an error, not a default)"
+                << nl << exit(FatalIOError);
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,127 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+Namespace
+    Foam::granularEntryChecks
+
+Description
+    Strict reading of model coefficients.
+
+    Every siloFoam coefficient is mandatory and range-checked.  A bad value
+    stops the run with a FatalIOError that names the dictionary, the entry,
+    the value found and the allowed range.  A coefficient dictionary may
+    also be checked for unknown keywords, so that a misspelled optional
+    entry is an error instead of a silently applied default.
+
+Usage
+    \verbatim
+        const scalar muS = granularEntryChecks::readScalar
+        (
+            coeffs, "mu_s", granularEntryChecks::range::ge(0)
+        );
+        granularEntryChecks::checkKeywords(coeffs, {"mu_s", "dmu", "I0"});
+    \endverbatim
+
+SourceFiles
+    granularEntryChecks.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularEntryChecks_H
+#define granularEntryChecks_H
+
+#include "dictionary.H"
+#include "wordList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace granularEntryChecks
+{
+
+/*---------------------------------------------------------------------------*\
+                            Class range Declaration
+\*---------------------------------------------------------------------------*/
+
+//- An interval with open or closed ends, with a printable description
+class range
+{
+    scalar lower_;
+    scalar upper_;
+    bool lowerClosed_;
+    bool upperClosed_;
+
+public:
+
+    range(scalar lower, bool lowerClosed, scalar upper, bool upperClosed)
+    :
+        lower_(lower),
+        upper_(upper),
+        lowerClosed_(lowerClosed),
+        upperClosed_(upperClosed)
+    {}
+
+    //- [lo, inf)
+    static range ge(scalar lo) { return range(lo, true, GREAT, true); }
+
+    //- (lo, inf)
+    static range gt(scalar lo) { return range(lo, false, GREAT, true); }
+
+    //- [lo, hi]
+    static range closed(scalar lo, scalar hi)
+    {
+        return range(lo, true, hi, true);
+    }
+
+    //- (lo, hi]
+    static range leftOpen(scalar lo, scalar hi)
+    {
+        return range(lo, false, hi, true);
+    }
+
+    //- (lo, hi)
+    static range open(scalar lo, scalar hi)
+    {
+        return range(lo, false, hi, false);
+    }
+
+    //- True if val lies in the interval (NaN never does)
+    bool contains(scalar val) const;
+
+    //- e.g. "(0, 1]" or "[0, inf)"
+    string str() const;
+};
+
+
+//- Read a mandatory scalar entry, checking its type and range
+scalar readScalar
+(
+    const dictionary& dict,
+    const word& key,
+    const range& allowed
+);
+
+//- Read a mandatory label entry, checking its type and range
+label readLabel
+(
+    const dictionary& dict,
+    const word& key,
+    const range& allowed
+);
+
+//- Read a mandatory switch (true/false/on/off/yes/no)
+bool readSwitch(const dictionary& dict, const word& key);
+
+//- FatalIOError if dict holds a keyword that is not in allowed
+void checkKeywords(const dictionary& dict, const wordList& allowed);
+
+
+} // End namespace granularEntryChecks
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,177 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+\*---------------------------------------------------------------------------*/
+
+#include "muIRheology.H"
+#include "fvcGrad.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::wordList Foam::muIRheology::keywords
+({
+    "mu_s", "dmu", "I0", "d", "etaMax"
+});
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// Apply a point kernel to (gammaDot, p) over cells and boundary faces
+template<class Kernel>
+Foam::tmp<Foam::volScalarField> pointwise
+(
+    const Foam::word& name,
+    const Foam::dimensionSet& dims,
+    const Foam::volScalarField& gammaDot,
+    const Foam::volScalarField& p,
+    const Kernel& kernel
+)
+{
+    using namespace Foam;
+
+    tmp<volScalarField> tres
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                name,
+                p.time().timeName(),
+                p.mesh(),
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            p.mesh(),
+            dimensionedScalar(dims, Zero)
+        )
+    );
+    volScalarField& res = tres.ref();
+
+    scalarField& ri = res.primitiveFieldRef();
+    const scalarField& gi = gammaDot.primitiveField();
+    const scalarField& pi = p.primitiveField();
+    forAll(ri, celli)
+    {
+        ri[celli] = kernel(gi[celli], pi[celli]);
+    }
+
+    volScalarField::Boundary& rb = res.boundaryFieldRef();
+    forAll(rb, patchi)
+    {
+        scalarField& rp = rb[patchi];
+        const scalarField& gp = gammaDot.boundaryField()[patchi];
+        const scalarField& pp = p.boundaryField()[patchi];
+        forAll(rp, facei)
+        {
+            rp[facei] = kernel(gp[facei], pp[facei]);
+        }
+    }
+
+    return tres;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::muIRheology::muIRheology(const dictionary& coeffs, scalar rho)
+:
+    muS_(0), dMu_(0), I0_(1), d_(1), rho_(1), etaMax_(1)
+{
+    read(coeffs, rho);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::muIRheology::read(const dictionary& coeffs, scalar rho)
+{
+    using namespace granularEntryChecks;
+
+    muS_ = readScalar(coeffs, "mu_s", range::ge(0));
+    dMu_ = readScalar(coeffs, "dmu", range::ge(0));
+    I0_ = readScalar(coeffs, "I0", range::gt(0));
+    d_ = readScalar(coeffs, "d", range::gt(0));
+    etaMax_ = readScalar(coeffs, "etaMax", range::gt(0));
+
+    if (!(rho > 0))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Grain density rho = " << rho << " (the phase's 'rho' entry"
+            << " in the dictionary enclosing " << coeffs.name()
+            << ") is out of range." << nl
+            << "    allowed range: (0, inf)" << nl
+            << exit(FatalIOError);
+    }
+    rho_ = rho;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::muIRheology::shearRate(const volVectorField& U)
+{
+    return sqrt(2.0)*mag(symm(fvc::grad(U)));
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::muIRheology::I
+(
+    const volScalarField& gammaDot,
+    const volScalarField& p
+) const
+{
+    return pointwise
+    (
+        "I", dimless, gammaDot, p,
+        [this](scalar g, scalar pp) { return this->I(g, pp); }
+    );
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::muIRheology::mu
+(
+    const volScalarField& gammaDot,
+    const volScalarField& p
+) const
+{
+    return pointwise
+    (
+        "muI", dimless, gammaDot, p,
+        [this](scalar g, scalar pp) { return this->mu(this->I(g, pp)); }
+    );
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::muIRheology::eta
+(
+    const volScalarField& gammaDot,
+    const volScalarField& p
+) const
+{
+    return pointwise
+    (
+        "eta", dimDynamicViscosity, gammaDot, p,
+        [this](scalar g, scalar pp) { return this->eta(g, pp); }
+    );
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::muIRheology::cappedIndicator
+(
+    const volScalarField& gammaDot,
+    const volScalarField& p
+) const
+{
+    return pointwise
+    (
+        "etaCapped", dimless, gammaDot, p,
+        [this](scalar g, scalar pp) { return scalar(this->capped(g, pp)); }
+    );
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,205 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+Class
+    Foam::muIRheology
+
+Description
+    The local mu(I) rheology, written once and shared by every siloFoam
+    viscosity model (muI, nonlocalFluidity) and by the dilatancy models.
+
+    With the shear rate |gammaDot| = sqrt(2 D:D), D = symm(grad(U)), and the
+    confining pressure p:
+
+        p+       = max(p, 0)
+        I        = |gammaDot| d / sqrt(p+/rho)                      (paper 2)
+        mu(I)    = mu_s + dmu/(I0/I + 1)  =  mu_s + dmu I/(I0 + I)  (paper 5)
+        eta      = mu(I) p+/|gammaDot|                              (paper 6)
+        eta*     = min(eta, etaMax)
+
+    Limits (no NaN, no division by zero):
+    - p <= 0: no confinement, no frictional strength: eta* = 0 and
+      I = +inf (mu = mu_s + dmu) when |gammaDot| > 0.
+    - |gammaDot| -> 0 with p > 0: eta* -> etaMax (the rigid limit).
+    - p <= 0 and |gammaDot| = 0: I = 0, mu = mu_s, eta* = 0.
+
+    eta* is evaluated as  mu p+ / max(|gammaDot|, mu p+/etaMax + VSMALL),
+    which equals min(mu p+/|gammaDot|, etaMax) to round-off and is finite
+    everywhere.
+
+    Units: every coefficient is in the case's own consistent units.  In
+    siloFoam's non-dimensional tutorials d = g = rho = 1, so etaMax is in
+    units of rho sqrt(g d^3) (see docs/units.md for the two readings of the
+    paper's etaMax).
+
+Usage
+    In the coefficient dictionary of the model that owns it:
+    \verbatim
+        mu_s    0.62;     // static friction           [0, inf)
+        dmu     0.48;     // friction increase         [0, inf)
+        I0      0.6;      // inertial number scale     (0, inf)
+        d       1;        // grain diameter            (0, inf)
+        etaMax  1800;     // viscosity cap             (0, inf)
+    \endverbatim
+    The grain density rho is the phase's own 'rho' entry.
+
+SourceFiles
+    muIRheology.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef muIRheology_H
+#define muIRheology_H
+
+#include "volFields.H"
+#include "granularEntryChecks.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class muIRheology Declaration
+\*---------------------------------------------------------------------------*/
+
+class muIRheology
+{
+    // Private Data
+
+        //- Static friction coefficient
+        scalar muS_;
+
+        //- Friction increase mu(inf) - mu_s
+        scalar dMu_;
+
+        //- Inertial number scale
+        scalar I0_;
+
+        //- Grain diameter
+        scalar d_;
+
+        //- Grain (material) density
+        scalar rho_;
+
+        //- Viscosity cap (dynamic viscosity)
+        scalar etaMax_;
+
+
+public:
+
+    //- Keywords read from the coefficient dictionary
+    static const wordList keywords;
+
+
+    // Constructors
+
+        //- Construct from the coefficient dictionary and the grain density
+        muIRheology(const dictionary& coeffs, scalar rho);
+
+
+    // Member Functions
+
+        //- Re-read the coefficients
+        void read(const dictionary& coeffs, scalar rho);
+
+        // Access
+
+            scalar muS() const { return muS_; }
+            scalar dMu() const { return dMu_; }
+            scalar I0() const { return I0_; }
+            scalar d() const { return d_; }
+            scalar rho() const { return rho_; }
+            scalar etaMax() const { return etaMax_; }
+
+
+        // Point kernels (inline; used for every cell and face)
+
+            //- Inertial number; +inf-safe (returns a huge finite value)
+            inline scalar I(scalar gammaDot, scalar p) const;
+
+            //- Friction coefficient mu(I)
+            inline scalar mu(scalar I) const;
+
+            //- Capped effective dynamic viscosity eta*
+            inline scalar eta(scalar gammaDot, scalar p) const;
+
+            //- True if eta is at the cap etaMax
+            inline bool capped(scalar gammaDot, scalar p) const;
+
+
+        // Field functions
+
+            //- |gammaDot| = sqrt(2 D:D)
+            static tmp<volScalarField> shearRate(const volVectorField& U);
+
+            //- Inertial number field
+            tmp<volScalarField> I
+            (
+                const volScalarField& gammaDot,
+                const volScalarField& p
+            ) const;
+
+            //- mu(I) field from the shear rate and pressure
+            tmp<volScalarField> mu
+            (
+                const volScalarField& gammaDot,
+                const volScalarField& p
+            ) const;
+
+            //- Capped dynamic viscosity eta* [kg/m/s]
+            tmp<volScalarField> eta
+            (
+                const volScalarField& gammaDot,
+                const volScalarField& p
+            ) const;
+
+            //- 1 where eta is at its cap, else 0 (cell values)
+            tmp<volScalarField> cappedIndicator
+            (
+                const volScalarField& gammaDot,
+                const volScalarField& p
+            ) const;
+};
+
+
+// * * * * * * * * * * * * * * * Inline Functions  * * * * * * * * * * * * * //
+
+inline scalar muIRheology::I(scalar gammaDot, scalar p) const
+{
+    // sqrt(p+/rho) floored at VSMALL: I stays finite (<= ~1e300)
+    const scalar pPlus = max(p, scalar(0));
+    return gammaDot*d_/max(::sqrt(pPlus/rho_), VSMALL);
+}
+
+
+inline scalar muIRheology::mu(scalar I) const
+{
+    // mu_s + dmu/(I0/I + 1) written without the 1/I singularity
+    return muS_ + dMu_*I/(I0_ + I);
+}
+
+
+inline scalar muIRheology::eta(scalar gammaDot, scalar p) const
+{
+    const scalar muPplus = mu(I(gammaDot, p))*max(p, scalar(0));
+    return muPplus/max(gammaDot, muPplus/etaMax_ + VSMALL);
+}
+
+
+inline bool muIRheology::capped(scalar gammaDot, scalar p) const
+{
+    const scalar muPplus = mu(I(gammaDot, p))*max(p, scalar(0));
+    return muPplus > 0 && muPplus >= etaMax_*gammaDot;
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

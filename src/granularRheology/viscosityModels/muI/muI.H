@@ -1,0 +1,161 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+Class
+    Foam::viscosityModels::muI
+
+Description
+    The mu(I) rheology of dense granular flow as an incompressible
+    viscosity model, for the grain phase of a two-phase (grains + air)
+    VOF mixture:
+
+        nu = eta_c/rho,   eta_c = min(mu(I) p+/|gammaDot|, etaMax)
+
+    with eta_c the capped viscosity (see muIRheology for I, mu(I) and the p <= 0, |gammaDot| -> 0 limits).
+
+    The pressure is the registered field 'p' (the solver's total pressure,
+    p = p_rgh + rho gh).  granularInterFoam creates p before the mixture, so
+    the viscosity of the first time step already sees the real pressure.
+    A solver without a field 'p' gets a FatalError, not a fallback.
+
+    Each correct() reports the fraction of grain cells (alpha > 0.5) whose
+    viscosity sits at the cap: a large fraction near the orifice means the
+    solution is on the creeping (eta = etaMax) branch, not the flowing one.
+
+Usage
+    In constant/transportProperties:
+    \verbatim
+        phases (grains air);
+
+        grains
+        {
+            transportModel  muI;
+            rho             1;
+            muICoeffs
+            {
+                mu_s        0.62;
+                dmu         0.48;
+                I0          0.6;
+                d           1;
+                etaMax      1800;
+                writeFields false;   // optional: write I, muI, etaCapped
+            }
+        }
+    \endverbatim
+    and libs ("libgranularRheology.so"); in system/controlDict.
+
+SourceFiles
+    muI.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef viscosityModels_muI_H
+#define viscosityModels_muI_H
+
+#include "viscosityModel.H"
+#include "muIRheology.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+
+/*---------------------------------------------------------------------------*\
+                             Class muI Declaration
+\*---------------------------------------------------------------------------*/
+
+class muI
+:
+    public viscosityModel
+{
+    // Private Data
+
+        //- The local rheology (coefficients and kernels)
+        muIRheology rheology_;
+
+        //- Write I, muI and etaCapped fields
+        bool writeFields_;
+
+        //- Kinematic viscosity eta_c/rho
+        volScalarField nu_;
+
+        //- Fraction of grain cells at the viscosity cap (last correct)
+        scalar cappedFraction_;
+
+
+    // Private Member Functions
+
+        //- The coefficient dictionary, keyword-checked
+        const dictionary& coeffs(const dictionary& viscosityProperties) const;
+
+        //- Update nu_ from the registered pressure and U
+        void calcNu();
+
+        //- Write the diagnostic fields (I, muI, etaCapped)
+        void writeDiagnostics
+        (
+            const volScalarField& gammaDot,
+            const volScalarField& p
+        ) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("muI");
+
+
+    // Constructors
+
+        //- Construct from components
+        muI
+        (
+            const word& name,
+            const dictionary& viscosityProperties,
+            const volVectorField& U,
+            const surfaceScalarField& phi
+        );
+
+
+    //- Destructor
+    virtual ~muI() = default;
+
+
+    // Member Functions
+
+        //- The rheology
+        const muIRheology& rheology() const { return rheology_; }
+
+        //- Fraction of grain cells at the cap at the last correct()
+        scalar cappedFraction() const { return cappedFraction_; }
+
+        //- Return the laminar viscosity
+        virtual tmp<volScalarField> nu() const { return nu_; }
+
+        //- Return the laminar viscosity for patch
+        virtual tmp<scalarField> nu(const label patchi) const
+        {
+            return nu_.boundaryField()[patchi];
+        }
+
+        //- Correct the laminar viscosity
+        virtual void correct() { calcNu(); }
+
+        //- Read transportProperties dictionary
+        virtual bool read(const dictionary& viscosityProperties);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace viscosityModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
