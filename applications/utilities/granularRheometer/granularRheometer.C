@@ -1,0 +1,139 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+Application
+    granularRheometer
+
+Description
+    Evaluates the grain phase's viscosity model of a case under imposed
+    uniform simple shear U = (gammaDot y, 0, 0) and uniform pressure p, at
+    the (gammaDot, p) points of system/rheometerDict, and prints one line
+    per point:
+
+        rheometer gammaDot p nu eta spread
+
+    nu is the model's kinematic viscosity in cell 0, eta = rho nu, and
+    spread is the largest relative deviation of nu over all cells (0 for a
+    uniform state).  Use it to check a coefficient set before a run; the
+    tests compare it with the closed-form mu(I) law.
+
+Usage
+    system/rheometerDict:
+    \verbatim
+        phase   grains;               // phase of transportProperties
+        points  ((1 10) (0.01 1e-3) (5 0) (2 -1));   // (gammaDot p) pairs
+    \endverbatim
+    then run \c granularRheometer in the case.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "viscosityModel.H"
+#include "Tuple2.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Evaluate the grain viscosity model under imposed uniform shear"
+    );
+    argList::noParallel();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    IOdictionary rheometerDict
+    (
+        IOobject
+        (
+            "rheometerDict",
+            runTime.system(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+    const word phaseName(rheometerDict.get<word>("phase"));
+    const List<Tuple2<scalar, scalar>> points
+    (
+        rheometerDict.get<List<Tuple2<scalar, scalar>>>("points")
+    );
+
+    IOdictionary transportProperties
+    (
+        IOobject
+        (
+            "transportProperties",
+            runTime.constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+    const dictionary& phaseDict = transportProperties.subDict(phaseName);
+    const scalar rho = phaseDict.get<scalar>("rho");
+
+    volVectorField U
+    (
+        IOobject("U", runTime.timeName(), mesh),
+        mesh,
+        dimensionedVector(dimVelocity, Zero)
+    );
+    volScalarField p
+    (
+        IOobject("p", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimPressure, Zero)
+    );
+    surfaceScalarField phi
+    (
+        IOobject("phi", runTime.timeName(), mesh),
+        fvc::flux(U)
+    );
+
+    // Model constructed with U = 0, p = 0; each point re-evaluates it
+    autoPtr<viscosityModel> model
+    (
+        viscosityModel::New("nu." + phaseName, phaseDict, U, phi)
+    );
+
+    Info<< "# rheometer gammaDot p nu eta spread" << nl;
+
+    for (const Tuple2<scalar, scalar>& pt : points)
+    {
+        const scalar gammaDot = pt.first();
+
+        U.primitiveFieldRef() =
+            gammaDot*mesh.C().component(vector::Y)().primitiveField()
+           *vector(1, 0, 0);
+        forAll(U.boundaryField(), patchi)
+        {
+            U.boundaryFieldRef()[patchi] ==
+                gammaDot*mesh.C().boundaryField()[patchi].component(vector::Y)
+               *vector(1, 0, 0);
+        }
+        p == dimensionedScalar("p", dimPressure, pt.second());
+
+        model->correct();
+
+        const scalarField nu(model->nu()().primitiveField());
+        const scalar nu0 = nu[0];
+        const scalar spread =
+            max(mag(nu - nu0))/max(mag(nu0), VSMALL);
+
+        Sout.precision(17);
+        Sout<< "rheometer " << gammaDot << ' '
+            << pt.second() << ' ' << nu0 << ' ' << rho*nu0 << ' '
+            << spread << endl;
+    }
+
+    Info<< nl << "End" << nl << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

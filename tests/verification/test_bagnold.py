@@ -1,0 +1,114 @@
+"""Steady mu(I) flow down an inclined plane (Bagnold profile).
+
+A layer of depth h on a rough (no-slip) bed inclined at theta, periodic
+along the slope, air above and a no-slip lid.  With mu_s < tan(theta) <
+mu_s + dmu, mu(I) = tan(theta) fixes a uniform inertial number
+
+    I_theta = I0 (tan(theta) - mu_s)/(mu_s + dmu - tan(theta)),
+
+the pressure is lithostatic, p = rho g cos(theta) (h - y), and
+
+    u(y) = (2/3) I_theta sqrt(g cos(theta)) / d  (h^1.5 - (h - y)^1.5).
+
+Gravity along the slope is applied as the explicit body force of
+granularInterFoam (bodyForceDirection), so p_rgh stays periodic.
+
+Checks: RMS(u - u_exact)/u_surface <= 0.02 over the grain cells and
+max|p - p_exact| <= 1 % of rho g cos(theta) h.
+"""
+
+import math
+import os
+
+import numpy as np
+
+from conftest import MEDIUM
+from foamcase import block_box, read_internal_scalar, read_internal_vector
+from foamcase import run, write_dict
+from solvercase import control, fill_fields, write_common
+
+TAN_THETA = 0.8
+H_GRAIN = 20.0
+H_DOMAIN = 25.0
+NY = 50
+END = 1200.0
+
+
+def bagnold(y, c=MEDIUM, tan=TAN_THETA, h=H_GRAIN):
+    cos = 1 / math.sqrt(1 + tan ** 2)
+    I = c["I0"] * (tan - c["mu_s"]) / (c["mu_s"] + c["dmu"] - tan)
+    u = (2.0 / 3.0) * I * math.sqrt(cos) / c["d"] * (
+        h ** 1.5 - np.clip(h - y, 0, None) ** 1.5)
+    p = cos * np.clip(h - y, 0, None)
+    return u, p
+
+
+def make_bagnold_case(path):
+    theta = math.atan(TAN_THETA)
+    g = (math.sin(theta), -math.cos(theta), 0.0)
+    patches = {
+        "sides": ("cyclic", ["xmin", "xmax"], {"neighbourPatch": "sides"}),
+        "bed": ("wall", ["ymin"], {}),
+        "lid": ("wall", ["ymax"], {}),
+        "frontAndBack": ("empty", ["zmin", "zmax"], {}),
+    }
+    # cyclic needs neighbourPatch of its own half: split into two patches
+    patches = {
+        "left": ("cyclic", ["xmin"], {"neighbourPatch": "right"}),
+        "right": ("cyclic", ["xmax"], {"neighbourPatch": "left"}),
+        "bed": ("wall", ["ymin"], {}),
+        "lid": ("wall", ["ymax"], {}),
+        "frontAndBack": ("empty", ["zmin", "zmax"], {}),
+    }
+    write_dict(os.path.join(path, "system", "blockMeshDict"),
+               block_box(1, NY, 1, 10.0, H_DOMAIN, 1.0, patches))
+    write_dict(os.path.join(path, "system", "controlDict"),
+               control(END, 1e-3, END / 3, 0.1))
+    write_common(path, g, granular={"bodyForceDirection": "(1 0 0)"},
+                 pimple_extra={"pRefPoint": "(5 %r 0.5)" % (H_DOMAIN - 0.1),
+                               "pRefValue": 0})
+    wall = {"type": "noSlip"}
+    cyc = {"type": "cyclic"}
+    empty = {"type": "empty"}
+    fill_fields(
+        path, H_GRAIN, 10.0,
+        {"left": cyc, "right": cyc, "bed": wall, "lid": wall,
+         "frontAndBack": empty},
+        {"left": cyc, "right": cyc,
+         "bed": {"type": "fixedFluxPressure", "value": "uniform 0"},
+         "lid": {"type": "fixedFluxPressure", "value": "uniform 0"},
+         "frontAndBack": empty},
+        {"left": cyc, "right": cyc, "bed": {"type": "zeroGradient"},
+         "lid": {"type": "zeroGradient"}, "frontAndBack": empty})
+
+
+def latest_time(path):
+    times = [d for d in os.listdir(path)
+             if d.replace(".", "").replace("e-", "").isdigit()]
+    return max(times, key=float)
+
+
+def test_bagnold_profile(case_dir):
+    make_bagnold_case(case_dir)
+    run("granularInterFoam", case_dir, log="log.granularInterFoam")
+    t = latest_time(case_dir)
+    assert abs(float(t) - END) < 1e-6
+    run("postProcess -func writeCellCentres -time %s" % t, case_dir,
+        log="log.cellCentres")
+    C = read_internal_vector(os.path.join(case_dir, t, "C"))
+    U = read_internal_vector(os.path.join(case_dir, t, "U"))
+    p = read_internal_scalar(os.path.join(case_dir, t, "p"))
+    y = C[:, 1]
+    grain = y < H_GRAIN
+    u_ex, p_ex = bagnold(y)
+    u_s = bagnold(np.array([H_GRAIN]))[0][0]
+    rms = math.sqrt(np.mean((U[grain, 0] - u_ex[grain]) ** 2)) / u_s
+    cos = 1 / math.sqrt(1 + TAN_THETA ** 2)
+    perr = np.max(np.abs(p[grain] - p_ex[grain])) / (cos * H_GRAIN)
+    with open(os.path.join(case_dir, "result.txt"), "w") as f:
+        f.write("rms_u_over_us %.6g\nmax_p_err %.6g\nu_s_exact %.6g\n"
+                "u_s_sim %.6g\n" % (rms, perr, u_s, U[grain, 0].max()))
+    print("Bagnold: RMS(u-u_exact)/u_s = %.4g, max p error = %.4g of "
+          "rho g cos h" % (rms, perr))
+    assert rms <= 0.02
+    assert perr <= 0.01
