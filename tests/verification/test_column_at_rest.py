@@ -1,0 +1,97 @@
+"""A grain column at rest in a closed-bottom box, open to the air at the top.
+
+The exact solution of the mu(I) model is u = 0 with lithostatic pressure
+p = rho g (h - y).  With the viscosity cap the static grains are a fluid of
+viscosity etaMax, so any residual motion must stay far below the velocity
+scale of such a fluid driven by its whole weight, U_eta = rho g h^2/etaMax.
+
+Checks after 20 time units:
+- max |p - rho g (h - y)| <= 1 % of rho g h over the grain cells below the
+  interface cell row;
+- max |U| over the grain cells <= 1e-2 U_eta (the stated creep bound).
+
+Known defect (docs/numerics.md): spurious currents at the grain-air
+interface (|U| ~ 3e-4) drive a slow circulation; with etaMax = 1800 its
+shear on the side walls carries ~6 % of the weight, so the lithostatic
+check fails.  It is kept as a strict xfail so that the fix is noticed.
+"""
+
+import pytest
+
+import math
+import os
+
+import numpy as np
+
+from conftest import MEDIUM
+from foamcase import block_box, read_internal_scalar, read_internal_vector
+from foamcase import run, write_dict
+from solvercase import control, fill_fields, write_common
+from verification.test_bagnold import latest_time
+
+WIDTH, HEIGHT, FILL = 10.0, 30.0, 20.0
+NX, NY = 10, 30
+END = 20.0
+
+
+def make_column(path, coeffs=None, granular=None):
+    patches = {
+        "walls": ("wall", ["xmin", "xmax", "ymin"], {}),
+        "atmosphere": ("patch", ["ymax"], {}),
+        "frontAndBack": ("empty", ["zmin", "zmax"], {}),
+    }
+    write_dict(os.path.join(path, "system", "blockMeshDict"),
+               block_box(NX, NY, 1, WIDTH, HEIGHT, 1.0, patches))
+    write_dict(os.path.join(path, "system", "controlDict"),
+               control(END, 1e-3, END, 0.05))
+    write_common(path, (0.0, -1.0, 0.0), coeffs=coeffs, granular=granular)
+    empty = {"type": "empty"}
+    fill_fields(
+        path, FILL, WIDTH,
+        {"walls": {"type": "noSlip"},
+         "atmosphere": {"type": "pressureInletOutletVelocity",
+                        "value": "uniform (0 0 0)"},
+         "frontAndBack": empty},
+        {"walls": {"type": "fixedFluxPressure", "value": "uniform 0"},
+         "atmosphere": {"type": "prghTotalPressure", "p0": "uniform 0",
+                        "value": "uniform 0"},
+         "frontAndBack": empty},
+        {"walls": {"type": "zeroGradient"},
+         "atmosphere": {"type": "inletOutlet", "inletValue": "uniform 0",
+                        "value": "uniform 0"},
+         "frontAndBack": empty})
+
+
+def run_column(case_dir):
+    make_column(case_dir)
+    run("granularInterFoam", case_dir, log="log.granularInterFoam")
+    t = latest_time(case_dir)
+    assert abs(float(t) - END) < 1e-6
+    run("postProcess -func writeCellCentres -time %s" % t, case_dir,
+        log="log.cellCentres")
+    y = read_internal_vector(os.path.join(case_dir, t, "C"))[:, 1]
+    U = read_internal_vector(os.path.join(case_dir, t, "U"))
+    p = read_internal_scalar(os.path.join(case_dir, t, "p"))
+    dy = HEIGHT / NY
+    grain = y < FILL - dy
+    perr = np.max(np.abs(p[grain] - (FILL - y[grain]))) / FILL
+    Ueta = FILL ** 2 / MEDIUM["etaMax"]
+    umax = np.max(np.linalg.norm(U[grain], axis=1))
+    with open(os.path.join(case_dir, "result.txt"), "w") as f:
+        f.write("max_p_err %.6g\numax %.6g\nU_eta %.6g\n"
+                % (perr, umax, Ueta))
+    print("column: max p error %.3g of rho g h; max |U| = %.3g = %.3g U_eta"
+          % (perr, umax, umax / Ueta))
+    return perr, umax, Ueta
+
+
+def test_column_creep_bound(case_dir):
+    _, umax, Ueta = run_column(case_dir)
+    assert umax <= 1e-2 * Ueta
+
+
+@pytest.mark.xfail(strict=True, reason="interface spurious currents carry "
+                   "weight through etaMax wall shear (docs/numerics.md)")
+def test_column_lithostatic(case_dir):
+    perr, _, _ = run_column(case_dir)
+    assert perr <= 0.01
