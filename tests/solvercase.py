@@ -13,7 +13,7 @@ SCHEMES = {
         "div(rhoPhi,U)": "Gauss linearUpwind grad(U)",
         "div(phi,alpha)": "Gauss vanLeer",
         "div(phirb,alpha)": "Gauss linear",
-        "div(((rho*nuEff)*dev2(T(grad(U)))))": "Gauss linear"},
+        "div(etaGradUT)": "Gauss linear"},
     "laplacianSchemes": {"default": "Gauss linear corrected"},
     "interpolationSchemes": {"default": "linear"},
     "snGradSchemes": {"default": "corrected"},

@@ -8,15 +8,14 @@ scale of such a fluid driven by its whole weight, U_eta = rho g h^2/etaMax.
 Checks after 20 time units:
 - max |p - rho g (h - y)| <= 1 % of rho g h over the grain cells below the
   interface cell row;
-- max |U| over the grain cells <= 1e-2 U_eta (the stated creep bound).
+- max |U| over the grain cells <= 1e-3 U_eta (the stated creep bound).
 
-Known defect (docs/numerics.md): spurious currents at the grain-air
-interface (|U| ~ 3e-4) drive a slow circulation; with etaMax = 1800 its
-shear on the side walls carries ~6 % of the weight, so the lithostatic
-check fails.  It is kept as a strict xfail so that the fix is noticed.
+With interFoam's form of div(eta (grad U)^T) both fail (docs/numerics.md):
+a spurious circulation |U| ~ 3e-4 carries 6 % of the weight on the walls.
+The second test runs that form and checks the defect is still detected, so
+the check itself can fail.
 """
 
-import pytest
 
 import math
 import os
@@ -62,8 +61,8 @@ def make_column(path, coeffs=None, granular=None):
          "frontAndBack": empty})
 
 
-def run_column(case_dir):
-    make_column(case_dir)
+def run_column(case_dir, granular=None):
+    make_column(case_dir, granular=granular)
     run("granularInterFoam", case_dir, log="log.granularInterFoam")
     t = latest_time(case_dir)
     assert abs(float(t) - END) < 1e-6
@@ -85,13 +84,13 @@ def run_column(case_dir):
     return perr, umax, Ueta
 
 
-def test_column_creep_bound(case_dir):
-    _, umax, Ueta = run_column(case_dir)
-    assert umax <= 1e-2 * Ueta
-
-
-@pytest.mark.xfail(strict=True, reason="interface spurious currents carry "
-                   "weight through etaMax wall shear (docs/numerics.md)")
-def test_column_lithostatic(case_dir):
-    perr, _, _ = run_column(case_dir)
+def test_column_at_rest(case_dir):
+    perr, umax, Ueta = run_column(case_dir)
     assert perr <= 0.01
+    assert umax <= 1e-3 * Ueta
+
+
+def test_column_interFoam_stress_form_is_caught(case_dir):
+    perr, umax, Ueta = run_column(case_dir, granular={
+        "viscousTranspose": "interFoam"})
+    assert perr > 0.01 or umax > 1e-3 * Ueta

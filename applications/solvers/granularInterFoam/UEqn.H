@@ -1,12 +1,18 @@
     // Momentum, paper Eq. (1):
     //   d(rho U)/dt + div(rho U U) = -grad p + div(2 eta D) + rho g
+    // with div(2 eta D) = div(eta grad U) + div(eta (grad U)^T), the second
+    // part in the form chosen in granularProperties (viscousTransposeTerm.H)
     MRF.correctBoundaryVelocity(U);
+
+    // Mixture dynamic viscosity: alpha-weighted eta of grains and air
+    const volScalarField muEff("muEff", rho*turbulence->nuEff());
 
     fvVectorMatrix UEqn
     (
         fvm::ddt(rho, U) + fvm::div(rhoPhi, U)      // inertia
       + MRF.DDt(rho, U)
-      + turbulence->divDevRhoReff(rho, U)           // -div(2 eta D), mu(I)
+      - fvm::laplacian(muEff, U)                    // div(eta grad U)
+      - viscousTransposeTerm(granularProps, muEff, alpha1, U) // div(eta (grad U)^T)
      ==
         fvOptions(rho, U)
     );

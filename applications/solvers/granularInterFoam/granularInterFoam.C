@@ -55,6 +55,7 @@ Description
 #include "fvcSmooth.H"
 #include "granularProperties.H"
 #include "solutionGuard.H"
+#include "viscousTransposeTerm.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

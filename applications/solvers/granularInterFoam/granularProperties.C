@@ -10,7 +10,15 @@
 
 const Foam::wordList Foam::granularProperties::keywords
 ({
-    "bodyForceDirection"
+    "bodyForceDirection",
+    "viscousTranspose"
+});
+
+const Foam::Enum<Foam::granularProperties::transposeForm>
+Foam::granularProperties::transposeFormNames
+({
+    { transposeForm::gradEta, "gradEta" },
+    { transposeForm::interFoam, "interFoam" },
 });
 
 
@@ -29,6 +37,7 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
             IOobject::NO_WRITE
         )
     ),
+    viscousTranspose_(transposeForm::gradEta),
     bodyForce_(false),
     bodyForceDirection_(Zero)
 {
@@ -48,6 +57,22 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
         bodyForce_ = true;
         bodyForceDirection_ = dir/mag(dir);
     }
+
+    if (found("viscousTranspose"))
+    {
+        const word form(get<word>("viscousTranspose"));
+        if (!transposeFormNames.found(form))
+        {
+            FatalIOErrorInFunction(*this)
+                << "Entry 'viscousTranspose' in dictionary " << name()
+                << " = " << form << " is not valid." << nl
+                << "    allowed: " << transposeFormNames << nl
+                << exit(FatalIOError);
+        }
+        viscousTranspose_ = transposeFormNames[form];
+    }
+    Info<< "    viscousTranspose "
+        << transposeFormNames[viscousTranspose_] << nl;
 }
 
 

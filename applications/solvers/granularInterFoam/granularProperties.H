@@ -15,6 +15,10 @@ Usage
         // Optional: apply the component of g along this direction as an
         // explicit body force (periodic chute flows); see ghSplit.H
         bodyForceDirection (1 0 0);
+
+        // Optional: form of div(eta (grad U)^T), gradEta (default) or
+        // interFoam; see viscousTransposeTerm.H
+        viscousTranspose   gradEta;
     \endverbatim
 
 SourceFiles
@@ -27,6 +31,7 @@ SourceFiles
 
 #include "IOdictionary.H"
 #include "vector.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -41,7 +46,20 @@ class granularProperties
 :
     public IOdictionary
 {
+public:
+
+    //- Forms of the explicit viscous transpose term
+    enum class transposeForm { gradEta, interFoam };
+
+    //- Names of the forms
+    static const Enum<transposeForm> transposeFormNames;
+
+private:
+
     // Private Data
+
+        //- Form of div(eta (grad U)^T)
+        transposeForm viscousTranspose_;
 
         //- Body-force direction given
         bool bodyForce_;
@@ -72,6 +90,9 @@ public:
         {
             return bodyForceDirection_;
         }
+
+        //- Form of the explicit viscous transpose term
+        transposeForm viscousTranspose() const { return viscousTranspose_; }
 };
 
 

@@ -1,0 +1,89 @@
+"""siloFlowRate on synthetic logs with a known slope.
+
+The grain volume falls as V(t) = V0 - Q t after a start-up transient, and
+the outlet flux logs carry Q exactly, so the fit must return Q_hat = Q to
+1e-9 relative, the two halves must agree (steady), and the mass balance
+must close to round-off.  A log with a drifting rate is flagged unsteady.
+"""
+
+import json
+import os
+
+import numpy as np
+import pytest
+
+from foamcase import write_dict
+from silofoam import flowrate
+
+
+def write_logs(case, t, V, fluxes):
+    os.makedirs(os.path.join(case, "postProcessing", "grainVolume", "0"))
+    np.savetxt(os.path.join(case, "postProcessing", "grainVolume", "0",
+                            "volFieldValue.dat"),
+               np.column_stack([t, V]), header="Time volIntegrate(alpha)")
+    for name, f in fluxes.items():
+        d = os.path.join(case, "postProcessing", name + "Flux", "0")
+        os.makedirs(d)
+        np.savetxt(os.path.join(d, "surfaceFieldValue.dat"),
+                   np.column_stack([t, f, f]), header="Time sum sum")
+    write_dict(os.path.join(case, "constant", "transportProperties"), {
+        "phases": "(grains air)",
+        "grains": {"transportModel": "muI", "rho": 2.0,
+                   "muICoeffs": {"d": 1}},
+        "air": {"transportModel": "Newtonian", "nu": 0.1, "rho": 1e-3}})
+    write_dict(os.path.join(case, "constant", "g"),
+               {"dimensions": "[0 1 -2 0 0 0 0]", "value": "(0 -1 0)"})
+
+
+def synthetic(Q=12.5, V0=2e4, T=40.0, n=4000, transient=True):
+    t = np.linspace(0, T, n + 1)
+    rate = np.full_like(t, Q)
+    if transient:
+        rate += 30 * np.clip(1 - t / 2, 0, None)   # ends at t = 2 < tSkip
+    dt = np.diff(t)
+    V = V0 - np.concatenate([[0], np.cumsum(dt * rate[1:])])
+    return t, V, rate
+
+
+def test_known_slope(case_dir):
+    t, V, rate = synthetic()
+    write_logs(case_dir, t, V, {"outletLeft": rate / 2,
+                                "outletRight": rate / 2})
+    res, _ = flowrate.analyse(case_dir, ["outletLeft", "outletRight"])
+    assert res["Q_hat"] == pytest.approx(12.5, rel=1e-9)
+    assert res["Q_hat_stderr"] < 1e-9
+    assert res["steady"]
+    assert res["mass_balance_rel_error"] < 1e-12
+    assert res["window"][0] >= flowrate.PAPER_TIME_UNIT
+    assert res["mass_rate"] == pytest.approx(2.0 * 12.5, rel=1e-9)
+
+
+def test_unsteady_is_flagged(case_dir):
+    t = np.linspace(0, 40, 4001)
+    rate = 10 + 0.2 * t                    # accelerating discharge
+    V = 2e4 - np.concatenate([[0], np.cumsum(np.diff(t) * rate[1:])])
+    write_logs(case_dir, t, V, {"outlet": rate})
+    res, _ = flowrate.analyse(case_dir, ["outlet"])
+    assert not res["steady"]
+
+
+def test_broken_balance_is_reported(case_dir):
+    t, V, rate = synthetic(transient=False)
+    write_logs(case_dir, t, V, {"outlet": 0.99 * rate})
+    res, _ = flowrate.analyse(case_dir, ["outlet"])
+    assert res["mass_balance_rel_error"] > 1e-4   # 2.5e-4 expected
+
+
+def test_cli_writes_json_and_png(case_dir):
+    t, V, rate = synthetic()
+    write_logs(case_dir, t, V, {"outlet": rate})
+    assert flowrate.main([case_dir]) == 0
+    with open(os.path.join(case_dir, "flowRate.json")) as f:
+        res = json.load(f)
+    assert res["Q_hat"] == pytest.approx(12.5, rel=1e-9)
+    assert os.path.getsize(os.path.join(case_dir, "flowRate.png")) > 1000
+
+
+def test_missing_logs_fail_cleanly(case_dir, capsys):
+    assert flowrate.main([case_dir]) == 1
+    assert "postProcessing/grainVolume" in capsys.readouterr().err
