@@ -17,7 +17,8 @@ const Foam::wordList Foam::granularProperties::keywords
 const Foam::Enum<Foam::granularProperties::transposeForm>
 Foam::granularProperties::transposeFormNames
 ({
-    { transposeForm::gradEta, "gradEta" },
+    { transposeForm::etaDifference, "etaDifference" },
+    { transposeForm::none, "none" },
     { transposeForm::interFoam, "interFoam" },
 });
 
@@ -37,7 +38,7 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
             IOobject::NO_WRITE
         )
     ),
-    viscousTranspose_(transposeForm::gradEta),
+    viscousTranspose_(transposeForm::etaDifference),
     bodyForce_(false),
     bodyForceDirection_(Zero)
 {

@@ -16,9 +16,9 @@ Usage
         // explicit body force (periodic chute flows); see ghSplit.H
         bodyForceDirection (1 0 0);
 
-        // Optional: form of div(eta (grad U)^T), gradEta (default) or
-        // interFoam; see viscousTransposeTerm.H
-        viscousTranspose   gradEta;
+        // Optional: form of div(eta (grad U)^T): etaDifference (default),
+        // interFoam or none; see viscousTransposeTerm.H
+        viscousTranspose   etaDifference;
     \endverbatim
 
 SourceFiles
@@ -49,7 +49,7 @@ class granularProperties
 public:
 
     //- Forms of the explicit viscous transpose term
-    enum class transposeForm { gradEta, interFoam };
+    enum class transposeForm { etaDifference, interFoam, none };
 
     //- Names of the forms
     static const Enum<transposeForm> transposeFormNames;

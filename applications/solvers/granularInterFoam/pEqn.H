@@ -1,4 +1,5 @@
-// granularInterFoam: interFoam pEqn.H, face forces shared with UEqn.H
+// granularInterFoam: interFoam's pEqn.H; the face forces (buoyancy, body
+// force, surface tension) are those assembled in UEqn.H.
 {
     if (correctPhi)
     {
@@ -9,7 +10,6 @@
         rAU = 1.0/UEqn.A();
     }
 
-    surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU()));
     volVectorField HbyA(constrainHbyA(rAU()*UEqn.H(), U, p_rgh));
     surfaceScalarField phiHbyA
     (
@@ -18,6 +18,8 @@
       + MRF.zeroFilter(fvc::interpolate(rho*rAU())*fvc::ddtCorr(U, phi, Uf))
     );
     MRF.makeRelative(phiHbyA);
+
+    const surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU()));
 
     if (p_rgh.needReference())
     {
