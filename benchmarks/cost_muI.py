@@ -21,7 +21,8 @@ sys.path.insert(0, os.path.join(ROOT, "python"))
 
 
 def sh(cmd, cwd):
-    subprocess.run(cmd, cwd=cwd, shell=True, check=True,
+    cmd = ". %s/etc/bashrc && %s" % (ROOT, cmd)
+    subprocess.run(cmd, cwd=cwd, shell=True, check=True, executable="/bin/bash",
                    stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
 
 
@@ -52,8 +53,6 @@ def prepare(case, cells, steps, dt, solver):
         edit(os.path.join(case, "constant", "transportProperties"),
              r"transportModel\s+muI;.*?muICoeffs\s*\{[^}]*\}",
              "transportModel Newtonian;\n    rho 1;\n    nu 100;")
-        edit(os.path.join(case, "constant", "transportProperties"),
-             r"rho\s+1;\s*rho 1;", "rho 1;")
         edit(os.path.join(case, "system", "fvSchemes"),
              r"div\(etaGradUT\)[^;]*;",
              "div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;")

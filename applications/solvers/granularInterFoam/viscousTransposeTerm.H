@@ -74,21 +74,86 @@ inline tmp<volVectorField> viscousTransposeTerm
         return fvc::div(volTensorField("etaGradUT", muEff*dev2(T(gradU))));
     }
 
-    // etaDifference
-    const surfaceTensorField gradUTf(fvc::interpolate(T(gradU)));
-    const surfaceVectorField& Sf = U.mesh().Sf();
+    // etaDifference, in one pass over the faces:
+    //   res_P = 1/V_P sum_f (eta_f - eta_P) Sf.(grad U)^T_f
+    // with linear face interpolation, zeroed in cells with a face alpha
+    // below 0.99 (the grain-air interface)
+    const fvMesh& mesh = U.mesh();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const scalarField& w = mesh.weights().primitiveField();
+    const vectorField& Sf = mesh.Sf().primitiveField();
+    const tensorField& G = gradU.primitiveField();
+    const scalarField& mu = muEff.primitiveField();
+    const scalarField& a = alpha.primitiveField();
+    const scalar alphaBulk = 0.99;
 
-    const volScalarField alphaMin
+    tmp<volVectorField> tres
     (
-        fvc::cellReduce(fvc::interpolate(alpha)(), minEqOp<scalar>(), GREAT)
+        tmp<volVectorField>::New
+        (
+            IOobject("etaGradUT", U.time().timeName(), mesh),
+            mesh,
+            dimensionedVector(muEff.dimensions()*dimVelocity/dimArea, Zero)
+        )
     );
+    vectorField& res = tres.ref().primitiveFieldRef();
+    boolList interfaceCell(mesh.nCells(), false);
 
-    return
-        pos0(alphaMin - 0.99)
-       *(
-            fvc::surfaceIntegrate(Sf & (fvc::interpolate(muEff)*gradUTf))
-          - muEff*fvc::surfaceIntegrate(Sf & gradUTf)
-        );
+    forAll(own, facei)
+    {
+        const label P = own[facei];
+        const label N = nei[facei];
+        const scalar wf = w[facei];
+        const vector t = Sf[facei] & (wf*G[P].T() + (1 - wf)*G[N].T());
+        const scalar muf = wf*mu[P] + (1 - wf)*mu[N];
+        res[P] += (muf - mu[P])*t;
+        res[N] -= (muf - mu[N])*t;
+        if (wf*a[P] + (1 - wf)*a[N] < alphaBulk)
+        {
+            interfaceCell[P] = true;
+            interfaceCell[N] = true;
+        }
+    }
+
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& pp = mesh.boundary()[patchi];
+        if (pp.size() == 0) continue;
+
+        const labelUList& fc = pp.faceCells();
+        const vectorField& Sfp = pp.Sf();
+        const fvPatchTensorField& Gp = gradU.boundaryField()[patchi];
+        const fvPatchScalarField& mup = muEff.boundaryField()[patchi];
+        const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
+
+        tensorField Gb(Gp);
+        scalarField mub(mup);
+        scalarField ab(ap);
+        if (Gp.coupled())
+        {
+            const scalarField& wp = mesh.weights().boundaryField()[patchi];
+            Gb = wp*Gp.patchInternalField() + (1 - wp)*Gp.patchNeighbourField();
+            mub = wp*mup.patchInternalField() + (1 - wp)*mup.patchNeighbourField();
+            ab = wp*ap.patchInternalField() + (1 - wp)*ap.patchNeighbourField();
+        }
+
+        forAll(fc, facei)
+        {
+            const label P = fc[facei];
+            res[P] += (mub[facei] - mu[P])*(Sfp[facei] & Gb[facei].T());
+            if (ab[facei] < alphaBulk) interfaceCell[P] = true;
+        }
+    }
+
+    const scalarField& V = mesh.V();
+    forAll(res, celli)
+    {
+        res[celli] = interfaceCell[celli] ? Zero : res[celli]/V[celli];
+    }
+    tres.ref().correctBoundaryConditions();
+
+    return tres;
 }
 
 } // End namespace Foam
