@@ -41,13 +41,13 @@ def prepare(case, cells, steps, dt, solver):
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "twoOrifice"),
                     case)
     edit(os.path.join(case, "system", "siloDict"),
-         r"cellsAcross\s+\d+;", "cellsAcross %d;" % cells)
+         r"(?m)^cellsAcross\s+\d+;", "cellsAcross %d;" % cells)
     cd = os.path.join(case, "system", "controlDict")
-    edit(cd, r"endTime\s+[^;]+;", "endTime %r;" % (steps * dt))
-    edit(cd, r"deltaT\s+[^;]+;", "deltaT %r;" % dt)
+    edit(cd, r"(?m)^endTime\s+[^;]+;", "endTime %r;" % (steps * dt))
+    edit(cd, r"(?m)^deltaT\s+[^;]+;", "deltaT %r;" % dt)
     edit(cd, r"adjustTimeStep\s+yes;", "adjustTimeStep no;")
-    edit(cd, r"writeControl\s+adjustable;", "writeControl timeStep;")
-    edit(cd, r"writeInterval\s+[^;]+;", "writeInterval %d;" % (10 * steps))
+    edit(cd, r"(?m)^writeControl\s+adjustable;", "writeControl timeStep;")
+    edit(cd, r"(?m)^writeInterval\s+[^;]+;", "writeInterval %d;" % (10 * steps))
     edit(cd, r"application\s+\w+;", "application %s;" % solver)
     if solver == "interFoam":
         edit(os.path.join(case, "constant", "transportProperties"),

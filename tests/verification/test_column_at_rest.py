@@ -94,3 +94,19 @@ def test_column_interFoam_stress_form_is_caught(case_dir):
     perr, umax, Ueta = run_column(case_dir, granular={
         "viscousTranspose": "interFoam"})
     assert perr > 0.01 or umax > 1e-3 * Ueta
+
+
+def test_write_fields_option(case_dir):
+    """writeFields true writes I, muI and etaCapped at write times; in the
+    static column the grains far below the surface sit at the cap."""
+    coeffs = dict(MEDIUM, writeFields="true")
+    make_column(case_dir, coeffs=coeffs)
+    run("granularInterFoam", case_dir, log="log.granularInterFoam")
+    t = latest_time(case_dir)
+    for name in ("I", "muI", "etaCapped"):
+        assert os.path.exists(os.path.join(case_dir, t, name)), name
+    capped = read_internal_scalar(os.path.join(case_dir, t, "etaCapped"))
+    mu = read_internal_scalar(os.path.join(case_dir, t, "muI"))
+    # bottom row (cells 0..NX-1): at rest, capped, mu close to mu_s
+    assert np.all(capped[:NX] == 1)
+    assert np.all(np.abs(mu[:NX] - MEDIUM["mu_s"]) < 1e-3)

@@ -1,0 +1,63 @@
+"""Regression and mass balance on a coarse two-orifice silo.
+
+The twoOrifice tutorial at N = 64 (dx = 2.34 d, 4 cells across each
+orifice), maxViscousNo 5, run to t = 5 from rest.  At this resolution the
+silo sits on the creeping branch (docs/numerics.md), so the number is a
+regression value, not a physical flow rate.
+
+Reference: Q_hat = 4.821 over t in [1, 5], measured with this solver and
+exactly these settings (maxViscousNo 5) on 2026-12-12.  Tolerance 2 %.
+(With maxViscousNo 1 the same case gives 4.510: the creeping branch moves
+7 % with the time step, docs/numerics.md.)  Mass balance: the grain volume plus the time integral of
+the logged outlet grain flux equals the initial volume to 1e-6.
+"""
+
+import os
+import re
+import shutil
+
+import pytest
+
+from conftest import ROOT, WORK
+from foamcase import run
+from silofoam import flowrate
+
+Q_REF = 4.821
+Q_TOL = 0.02
+
+
+@pytest.fixture(scope="module")
+def coarse_silo():
+    case = os.path.join(WORK, "test_coarse_two_orifice", "case")
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "twoOrifice"),
+                    case)
+
+    def edit(rel, pattern, repl):
+        path = os.path.join(case, rel)
+        s = open(path).read()
+        s2, n = re.subn(pattern, repl, s)
+        assert n == 1, (rel, pattern)
+        open(path, "w").write(s2)
+
+    edit("system/siloDict", r"(?m)^cellsAcross\s+\d+;", "cellsAcross 64;")
+    edit("system/controlDict", r"(?m)^endTime\s+[^;]+;", "endTime 5;")
+    edit("system/controlDict", r"(?m)^writeInterval\s+[^;]+;", "writeInterval 5;")
+    run("/usr/bin/python3 -m silofoam.silomesh .", case, log="log.silomesh")
+    run("blockMesh", case, log="log.blockMesh")
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    run("setFields", case, log="log.setFields")
+    run("granularInterFoam", case, log="log.granularInterFoam")
+    res, _ = flowrate.analyse(case, ["outletLeft", "outletRight"],
+                              t_skip=1.0)
+    return res
+
+
+def test_regression_flow_rate(coarse_silo):
+    q = coarse_silo["Q_hat"]
+    print("coarse two-orifice Q_hat = %.4f (reference %.3f)" % (q, Q_REF))
+    assert abs(q - Q_REF) <= Q_TOL * Q_REF
+
+
+def test_mass_balance(coarse_silo):
+    assert coarse_silo["mass_balance_rel_error"] < 1e-6

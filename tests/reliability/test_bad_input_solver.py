@@ -1,0 +1,39 @@
+"""granularInterFoam refuses bad granularProperties entries before it
+writes anything: non-zero exit, a message naming the entry, and the case's
+time directories untouched."""
+
+import os
+
+import pytest
+
+from foamcase import run, write_dict
+from verification.test_column_at_rest import make_column
+
+BAD = [
+    ("unknown_key", {"bodyForceDirectoin": "(1 0 0)"},
+     ["Unknown entry 'bodyForceDirectoin'"]),
+    ("zero_direction", {"bodyForceDirection": "(0 0 0)"},
+     ["bodyForceDirection", "zero length"]),
+    ("bad_transpose", {"viscousTranspose": "explicit"},
+     ["viscousTranspose", "explicit", "etaDifference"]),
+]
+
+
+@pytest.mark.parametrize("label,props,expect", BAD, ids=[b[0] for b in BAD])
+def test_bad_granular_properties(case_dir, label, props, expect):
+    make_column(case_dir)
+    write_dict(os.path.join(case_dir, "constant", "granularProperties"),
+               props)
+    before = sorted(os.listdir(case_dir))
+    rc, out = run("granularInterFoam", case_dir, check=False)
+    assert rc != 0
+    for text in expect:
+        assert text in out, "message lacks %r:\n%s" % (text, out[-1500:])
+    assert sorted(os.listdir(case_dir)) == before
+
+
+def test_missing_granular_properties(case_dir):
+    make_column(case_dir)
+    os.remove(os.path.join(case_dir, "constant", "granularProperties"))
+    rc, out = run("granularInterFoam", case_dir, check=False)
+    assert rc != 0 and "granularProperties" in out
