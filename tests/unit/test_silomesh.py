@@ -47,13 +47,16 @@ def test_impossible_geometry_is_refused(edits, text):
     assert text in str(err.value)
 
 
-def test_blockmesh_of_generated_dict(case_dir):
+@pytest.mark.parametrize("tutorial,outlets", [
+    ("twoOrifice", ("outletLeft", "outletRight")),
+    ("singleOrifice", ("outlet",))])
+def test_blockmesh_of_generated_dict(case_dir, tutorial, outlets):
     import os
     import shutil
     from foamcase import run
     from silofoam import silomesh
     from conftest import ROOT
-    src = os.path.join(ROOT, "tutorials", "silo", "twoOrifice")
+    src = os.path.join(ROOT, "tutorials", "silo", tutorial)
     for d in ("system", "constant"):
         shutil.copytree(os.path.join(src, d), os.path.join(case_dir, d))
     assert silomesh.main([case_dir]) == 0
@@ -63,7 +66,8 @@ def test_blockmesh_of_generated_dict(case_dir):
     boundary = open(os.path.join(case_dir, "constant", "polyMesh",
                                  "boundary")).read()
     g = silomesh.read_silo_dict(case_dir)
-    for name in ("outletLeft", "outletRight"):
+    assert tuple(g.outlet_patches()) == outlets
+    for name in outlets:
         i = boundary.index(name)
         nFaces = int(boundary[i:].split("nFaces")[1].split(";")[0])
         assert nFaces == g.nW
