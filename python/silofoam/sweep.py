@@ -1,0 +1,242 @@
+"""Parameter sweeps over silo cases (Beverloo and dip studies).
+
+    python3 -m silofoam.sweep beverloo  [--values 4.6875,9.375,...] ...
+    python3 -m silofoam.sweep dip       [--values 0,4.6875,...] --friction medium
+
+Each value becomes a case folder under the sweep directory (default
+run/sweeps/<name>); cases run concurrently, --jobs at a time (default: the
+number of cores, each case serial unless -np is given), with a progress
+line. A case with flowRate.json is finished and is not run again (resume).
+--emit-slurm writes a Slurm job-array script instead of running.
+
+Results: <sweep>/results.csv and results.png; for beverloo also the fit
+Q_hat = C (W/d - k)^1.5 with standard errors (scipy curve_fit).
+"""
+
+import argparse
+import concurrent.futures as cf
+import csv
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+from . import flowrate
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__))))
+
+FRICTION = {"low": (0.47, 0.38), "medium": (0.62, 0.48),
+            "high": (0.77, 0.58)}
+
+SWEEPS = {
+    # name: (tutorial, siloDict key, default values)
+    "beverloo": ("singleOrifice", "orificeWidth",
+                 [4.6875, 7.03125, 9.375, 14.0625, 18.75]),
+    "dip": ("twoOrifice", "separation",
+            [0.0, 2.34375, 4.6875, 9.375, 18.75, 28.125, 42.1875]),
+}
+
+
+def _edit(path, key, value):
+    with open(path) as f:
+        s = f.read()
+    s2, n = re.subn(r"(?m)^(\s*%s\s+)[^;]+;" % re.escape(key),
+                    r"\g<1>%s;" % value, s)
+    if n != 1:
+        raise RuntimeError("%s: entry %s found %d times" % (path, key, n))
+    with open(path, "w") as f:
+        f.write(s2)
+
+
+def make_case(case, tutorial, key, value, args):
+    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", tutorial), case)
+    _edit(os.path.join(case, "system", "siloDict"), key, repr(value))
+    _edit(os.path.join(case, "system", "siloDict"), "cellsAcross",
+          str(args.cells))
+    _edit(os.path.join(case, "system", "controlDict"), "endTime",
+          repr(args.end_time))
+    tp = os.path.join(case, "constant", "transportProperties")
+    mu_s, dmu = FRICTION[args.friction]
+    _edit(tp, "mu_s", repr(mu_s))
+    _edit(tp, "dmu", repr(dmu))
+    if args.eta_max is not None:
+        _edit(tp, "etaMax", repr(args.eta_max))
+
+
+def case_script(case, np_):
+    run = "granularInterFoam > log.granularInterFoam 2>&1"
+    if np_ > 1:
+        _edit(os.path.join(case, "system", "decomposeParDict"),
+              "numberOfSubdomains", str(np_))
+        _edit(os.path.join(case, "system", "decomposeParDict"), "n",
+              "(%d 1 1)" % np_)
+        run = ("decomposePar > log.decomposePar 2>&1 && mpirun -np %d "
+               "granularInterFoam -parallel > log.granularInterFoam 2>&1"
+               % np_)
+    return ("set -e; . %s/etc/bashrc; cd %s; "
+            "/usr/bin/python3 -m silofoam.silomesh . > log.silomesh 2>&1; "
+            "blockMesh > log.blockMesh 2>&1; rm -rf 0; cp -r 0.orig 0; "
+            "setFields > log.setFields 2>&1; %s; "
+            "siloFlowRate . --skip %r > log.siloFlowRate 2>&1"
+            % (ROOT, case, run, case_skip))
+
+
+case_skip = 8.0
+
+
+def run_case(case, np_):
+    t0 = time.time()
+    proc = subprocess.run(case_script(case, np_), shell=True,
+                          executable="/bin/bash")
+    return proc.returncode, time.time() - t0
+
+
+def beverloo_fit(W, Q):
+    from scipy.optimize import curve_fit
+
+    def f(w, C, k):
+        return C * np.clip(w - k, 0, None) ** 1.5
+
+    (C, k), cov = curve_fit(f, W, Q, p0=(1.0, 1.5))
+    err = np.sqrt(np.diag(cov))
+    return C, err[0], k, err[1]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="silofoam.sweep")
+    ap.add_argument("sweep", choices=sorted(SWEEPS))
+    ap.add_argument("--values", default=None,
+                    help="comma-separated values (d)")
+    ap.add_argument("--friction", choices=sorted(FRICTION),
+                    default="medium")
+    ap.add_argument("--eta-max", type=float, default=None)
+    ap.add_argument("--cells", type=int, default=128)
+    ap.add_argument("--end-time", type=float, default=16.0)
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("-np", dest="np_", type=int, default=1)
+    ap.add_argument("--dir", default=None)
+    ap.add_argument("--emit-slurm", action="store_true")
+    a = ap.parse_args(argv)
+
+    tutorial, key, values = SWEEPS[a.sweep]
+    if a.values:
+        values = [float(v) for v in a.values.split(",")]
+    name = a.sweep if a.sweep == "beverloo" else "dip_" + a.friction
+    top = os.path.abspath(a.dir or os.path.join(ROOT, "run", "sweeps",
+                                                name))
+    os.makedirs(top, exist_ok=True)
+    cases = []
+    for v in values:
+        case = os.path.join(top, "%s_%g" % (key, v))
+        if not os.path.isdir(case):
+            make_case(case, tutorial, key, v, a)
+        cases.append((v, case))
+
+    if a.emit_slurm:
+        path = os.path.join(top, "slurm.sh")
+        with open(path, "w") as f:
+            f.write("#!/bin/bash\n#SBATCH --array=0-%d\n#SBATCH "
+                    "--ntasks=%d\n#SBATCH --job-name=%s\ncases=(%s)\n"
+                    "case=${cases[$SLURM_ARRAY_TASK_ID]}\n"
+                    "[ -f \"$case/flowRate.json\" ] && exit 0\n%s\n"
+                    % (len(cases) - 1, a.np_, name,
+                       " ".join(c for _, c in cases),
+                       case_script("$case", 1).replace("cd $case",
+                                                       'cd "$case"')))
+        print("wrote %s (sbatch %s)" % (path, path))
+        return 0
+
+    todo = [(v, c) for v, c in cases
+            if not os.path.exists(os.path.join(c, "flowRate.json"))]
+    print("%s: %d cases, %d to run, %d at a time"
+          % (name, len(cases), len(todo), a.jobs))
+    failed = []
+    with cf.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
+        futs = {pool.submit(run_case, c, a.np_): (v, c) for v, c in todo}
+        done = 0
+        for fut in cf.as_completed(futs):
+            v, c = futs[fut]
+            rc, dt = fut.result()
+            done += 1
+            if rc:
+                failed.append(c)
+            print("[%d/%d] %s = %g: %s in %.0f s"
+                  % (done, len(todo), key, v, "failed" if rc else "done",
+                     dt), flush=True)
+
+    rows = []
+    for v, c in cases:
+        p = os.path.join(c, "flowRate.json")
+        if os.path.exists(p):
+            with open(p) as f:
+                r = json.load(f)
+            rows.append((v, r["Q_hat"], r["Q_hat_stderr"], r["steady"]))
+    with open(os.path.join(top, "results.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow([key, "Q_hat", "Q_hat_stderr", "steady"])
+        w.writerows(rows)
+    summary = {"sweep": name, "rows": rows}
+    if a.sweep == "beverloo" and len(rows) >= 3:
+        W = np.array([r[0] for r in rows])
+        Q = np.array([r[1] for r in rows])
+        C, dC, k, dk = beverloo_fit(W, Q)
+        summary.update({"C": C, "C_err": dC, "k": k, "k_err": dk})
+        print("Beverloo fit: C = %.4f +- %.4f, k = %.3f +- %.3f"
+              % (C, dC, k, dk))
+    with open(os.path.join(top, "results.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    plot(top, key, rows, summary)
+    for r in rows:
+        print("%s = %-8g Q_hat = %.3f +- %.3f %s"
+              % (key, r[0], r[1], r[2], "" if r[3] else "(NOT steady)"))
+    if failed:
+        print("failed: %s" % ", ".join(failed), file=sys.stderr)
+        return 1
+    return 0
+
+
+def plot(top, key, rows, summary):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    if not rows:
+        return
+    x = np.array([r[0] for r in rows])
+    q = np.array([r[1] for r in rows])
+    if "C" in summary:
+        fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+        ww = np.linspace(max(summary["k"], 0), x.max() * 1.05, 100)
+        ax[0].plot(x, q ** (2 / 3), "ko")
+        ax[0].plot(ww, (summary["C"] * (ww - summary["k"]) ** 1.5)
+                   ** (2 / 3), "r-")
+        ax[0].set_ylabel(r"$\hat Q^{2/3}$")
+        ax[1].plot(x, q, "ko", label="simulation")
+        ax[1].plot(ww, summary["C"] * (ww - summary["k"]) ** 1.5, "r-",
+                   label="C (W/d - k)^1.5, k = %.2f" % summary["k"])
+        ax[1].set_ylabel(r"$\hat Q$")
+        ax[1].legend()
+        for a_ in ax:
+            a_.set_xlabel("W/d")
+    else:
+        fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+        ax[0].plot(x, q, "ko-")
+        ax[0].set_ylabel(r"$\hat Q$")
+        q0 = q[np.argmin(x)]
+        ax[1].plot(x, q / q0, "ko-")
+        ax[1].set_ylabel(r"$\hat Q/\hat Q(L=0)$")
+        for a_ in ax:
+            a_.set_xlabel("L/d")
+    fig.tight_layout()
+    fig.savefig(os.path.join(top, "results.png"), dpi=100)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,32 @@
+"""Sweep tool: Beverloo fit on synthetic data, case set-up and Slurm
+emission (nothing is run)."""
+
+import os
+
+import numpy as np
+import pytest
+
+from silofoam import sweep
+from silofoam.foamdict import read
+
+
+def test_beverloo_fit_recovers_parameters():
+    W = np.array([4.6875, 7.03125, 9.375, 14.0625, 18.75])
+    Q = 0.9 * (W - 1.8) ** 1.5
+    C, dC, k, dk = sweep.beverloo_fit(W, Q)
+    assert C == pytest.approx(0.9, rel=1e-6)
+    assert k == pytest.approx(1.8, rel=1e-6)
+
+
+def test_emit_slurm_sets_up_cases(tmp_path):
+    top = str(tmp_path / "bev")
+    assert sweep.main(["beverloo", "--values", "4.6875,9.375", "--dir", top,
+                       "--friction", "high", "--emit-slurm"]) == 0
+    script = open(os.path.join(top, "slurm.sh")).read()
+    assert "#SBATCH --array=0-1" in script
+    case = os.path.join(top, "orificeWidth_9.375")
+    silo = read(os.path.join(case, "system", "siloDict"))
+    assert silo["orificeWidth"] == 9.375 and silo["nOrifices"] == 1
+    tp = read(os.path.join(case, "constant", "transportProperties"))
+    assert tp["grains"]["muICoeffs"]["mu_s"] == 0.77
+    assert tp["grains"]["muICoeffs"]["dmu"] == 0.58
