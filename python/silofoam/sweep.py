@@ -123,6 +123,10 @@ def main(argv=None):
     ap.add_argument("-np", dest="np_", type=int, default=1)
     ap.add_argument("--dir", default=None)
     ap.add_argument("--emit-slurm", action="store_true")
+    ap.add_argument("--fit-wmin", type=float, default=0.0,
+                    help="fit Beverloo only to W >= this (d); smaller "
+                    "orifices resolved by a few cells sit on the creeping "
+                    "branch (docs/numerics.md)")
     a = ap.parse_args(argv)
 
     tutorial, key, values = SWEEPS[a.sweep]
@@ -183,11 +187,13 @@ def main(argv=None):
         w.writerow([key, "Q_hat", "Q_hat_stderr", "steady"])
         w.writerows(rows)
     summary = {"sweep": name, "rows": rows}
-    if a.sweep == "beverloo" and len(rows) >= 3:
-        W = np.array([r[0] for r in rows])
-        Q = np.array([r[1] for r in rows])
+    fit_rows = [r for r in rows if r[0] >= a.fit_wmin]
+    if a.sweep == "beverloo" and len(fit_rows) >= 3:
+        W = np.array([r[0] for r in fit_rows])
+        Q = np.array([r[1] for r in fit_rows])
         C, dC, k, dk = beverloo_fit(W, Q)
-        summary.update({"C": C, "C_err": dC, "k": k, "k_err": dk})
+        summary.update({"C": C, "C_err": dC, "k": k, "k_err": dk,
+                        "fit_wmin": a.fit_wmin})
         print("Beverloo fit: C = %.4f +- %.4f, k = %.3f +- %.3f"
               % (C, dC, k, dk))
     with open(os.path.join(top, "results.json"), "w") as f:

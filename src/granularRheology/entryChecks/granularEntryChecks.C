@@ -107,38 +107,6 @@ Foam::scalar Foam::granularEntryChecks::readScalar
 }
 
 
-Foam::label Foam::granularEntryChecks::readLabel
-(
-    const dictionary& dict,
-    const word& key,
-    const range& allowed
-)
-{
-    const token& tok = singleToken(dict, key, "integer");
-
-    if (!tok.isLabel())
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' in dictionary " << dict.name()
-            << " is '" << tok << "', not an integer." << nl
-            << "    allowed range: " << allowed.str().c_str() << nl
-            << exit(FatalIOError);
-    }
-
-    const label val = tok.labelToken();
-
-    if (!allowed.contains(scalar(val)))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' in dictionary " << dict.name()
-            << " = " << val << " is out of range." << nl
-            << "    allowed range: " << allowed.str().c_str() << nl
-            << exit(FatalIOError);
-    }
-    return val;
-}
-
-
 bool Foam::granularEntryChecks::readSwitch
 (
     const dictionary& dict,

@@ -102,14 +102,6 @@ scalar readScalar
     const range& allowed
 );
 
-//- Read a mandatory label entry, checking its type and range
-label readLabel
-(
-    const dictionary& dict,
-    const word& key,
-    const range& allowed
-);
-
 //- Read a mandatory switch (true/false/on/off/yes/no)
 bool readSwitch(const dictionary& dict, const word& key);
 
