@@ -56,6 +56,7 @@ Description
 #include "granularProperties.H"
 #include "solutionGuard.H"
 #include "viscousTransposeTerm.H"
+#include "stopSignals.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -84,6 +85,9 @@ int main(int argc, char *argv[])
     turbulence->validate();
 
     const solutionGuard guard(mesh, g, maxCo);
+
+    // SIGTERM/SIGINT: write the current time step and stop cleanly
+    stopSignals::install();
 
     if (!LTS)
     {
@@ -183,7 +187,16 @@ int main(int argc, char *argv[])
         // Stop before writing anything non-finite or exploding
         guard.check(U, phi, p_rgh, alpha1);
 
-        runTime.write();
+        if (stopSignals::requested())
+        {
+            Info<< nl << "Signal received: writing time " << runTime.timeName()
+                << " and stopping" << nl << endl;
+            runTime.writeAndEnd();
+        }
+        else
+        {
+            runTime.write();
+        }
 
         runTime.printExecutionTime(Info);
     }
