@@ -123,6 +123,9 @@ def main(argv=None):
     ap.add_argument("-np", dest="np_", type=int, default=1)
     ap.add_argument("--dir", default=None)
     ap.add_argument("--emit-slurm", action="store_true")
+    ap.add_argument("--single-limit", type=float, default=None,
+                    help="Q_hat of the single orifice of the same W: the "
+                    "dip plot draws twice it (the large-L limit)")
     ap.add_argument("--fit-wmin", type=float, default=0.0,
                     help="fit Beverloo only to W >= this (d); smaller "
                     "orifices resolved by a few cells sit on the creeping "
@@ -187,6 +190,8 @@ def main(argv=None):
         w.writerow([key, "Q_hat", "Q_hat_stderr", "steady"])
         w.writerows(rows)
     summary = {"sweep": name, "rows": rows}
+    if a.single_limit is not None:
+        summary["doubled_single"] = 2 * a.single_limit
     fit_rows = [r for r in rows if r[0] >= a.fit_wmin]
     if a.sweep == "beverloo" and len(fit_rows) >= 3:
         W = np.array([r[0] for r in fit_rows])
@@ -236,6 +241,12 @@ def plot(top, key, rows, summary):
         ax[0].set_ylabel(r"$\hat Q$")
         q0 = q[np.argmin(x)]
         ax[1].plot(x, q / q0, "ko-")
+        if "doubled_single" in summary:
+            lim = summary["doubled_single"]
+            ax[0].axhline(lim, color="k", ls=":", label="2 x single orifice")
+            ax[1].axhline(lim / q0, color="k", ls=":",
+                          label="2 x single orifice")
+            ax[0].legend()
         ax[1].set_ylabel(r"$\hat Q/\hat Q(L=0)$")
         for a_ in ax:
             a_.set_xlabel("L/d")
