@@ -104,12 +104,9 @@ void Foam::viscosityModels::muI::writeDiagnostics
     tmp<volScalarField> tMu(rheology_.mu(gammaDot, p));
     tmp<volScalarField> tCap(rheology_.cappedIndicator(gammaDot, p));
 
-    for (tmp<volScalarField>* f : {&tI, &tMu, &tCap})
+    for (const tmp<volScalarField>* f : {&tI, &tMu, &tCap})
     {
-        volScalarField& fld = f->ref();
-        fld.rename(fld.name());
-        fld.instance() = U_.time().timeName();
-        fld.write();
+        (*f)().write();
     }
 }
 
