@@ -86,6 +86,19 @@ int main(int argc, char *argv[])
 
     const solutionGuard guard(mesh, g, maxCo);
 
+    // The viscous-number limit is optional: say which way it is set, so a
+    // misspelled maxViscousNo does not go unnoticed
+    if (runTime.controlDict().found("maxViscousNo"))
+    {
+        Info<< "Viscous-number limit: maxViscousNo "
+            << runTime.controlDict().get<scalar>("maxViscousNo") << nl << endl;
+    }
+    else
+    {
+        Info<< "Viscous-number limit: off (no maxViscousNo in controlDict)"
+            << nl << endl;
+    }
+
     // SIGTERM/SIGINT: write the current time step and stop cleanly
     stopSignals::install();
 
