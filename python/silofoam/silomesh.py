@@ -13,6 +13,13 @@ Conventions (docs/units.md):
   whole numbers, dx = siloWidth/cellsAcross.  The fill height is rounded to
   the nearest cell face and the value used is printed.
 
+Resolution: either ``preset coarse|standard|fine`` or an explicit
+``cellsAcross N`` (exactly one of the two).  A preset fixes N and the
+time-step controls; silomesh writes them to ``system/presetControls``,
+which the tutorials' controlDict includes.  With ``cellsAcross`` the
+standard controls are written.  Measured Q-hat and wall time of each
+preset: tutorials/silo/README.md.
+
 Run as ``python3 -m silofoam.silomesh CASE`` (the tutorials' Allrun does).
 """
 
@@ -32,7 +39,18 @@ KEYS = {
     "orificeWidth": "W, width of each orifice (d)",
     "separation": "L, edge-to-edge gap of the two orifices (d)",
     "cellsAcross": "N, cells across the silo width",
+    "preset": "coarse, standard or fine (sets N and the time-step controls)",
 }
+
+#: Resolution presets: cells across the silo and the time-step controls
+#: (docs/numerics.md).  With the paper's W = 9.375 d the orifice is 6, 8
+#: and 12 cells wide; below about 6 cells it stays on the creeping branch.
+PRESETS = {
+    "coarse": dict(cellsAcross=96, maxCo=0.5, maxViscousNo=10),
+    "standard": dict(cellsAcross=128, maxCo=0.5, maxViscousNo=5),
+    "fine": dict(cellsAcross=192, maxCo=0.5, maxViscousNo=5),
+}
+CONTROLS = ("maxCo", "maxViscousNo")
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
   siloFoam: written by silofoam.silomesh from system/siloDict; do not edit
@@ -252,20 +270,57 @@ def read_silo_dict(case):
         d = read(path)
     except (OSError, FoamDictError) as err:
         raise GeometryError(str(err)) from None
-    unknown = sorted(set(d) - set(KEYS) - {"preset"})
+    unknown = sorted(set(d) - set(KEYS))
     if unknown:
         raise GeometryError("%s: unknown entry '%s'; allowed: %s"
                             % (path, unknown[0], ", ".join(sorted(KEYS))))
     for k in KEYS:
-        if k not in d and k != "separation":
+        if k not in d and k not in ("separation", "preset", "cellsAcross"):
             raise GeometryError("%s: missing entry '%s' (%s)"
                                 % (path, k, KEYS[k]))
-    args = {k: d[k] for k in KEYS if k in d}
-    return SiloGeometry(source=path, **args)
+    controls = resolution(d, path)
+    args = {k: d[k] for k in KEYS if k in d and k != "preset"}
+    args["cellsAcross"] = controls["cellsAcross"]
+    geo = SiloGeometry(source=path, **args)
+    geo.controls = controls
+    return geo
+
+
+def resolution(d, source="siloDict"):
+    """The preset (or the explicit cellsAcross) of a siloDict: a dict with
+    cellsAcross, the time-step controls and the preset's name."""
+    if "preset" in d and "cellsAcross" in d:
+        raise GeometryError("%s: give either 'preset' or 'cellsAcross', not "
+                            "both" % source)
+    if "preset" in d:
+        name = d["preset"]
+        if name not in PRESETS:
+            raise GeometryError("%s: entry 'preset' = %r; allowed: %s"
+                                % (source, name, ", ".join(PRESETS)))
+        return dict(PRESETS[name], preset=name)
+    if "cellsAcross" not in d:
+        raise GeometryError("%s: missing entry 'preset' (%s) or "
+                            "'cellsAcross' (%s)"
+                            % (source, KEYS["preset"], KEYS["cellsAcross"]))
+    return dict(PRESETS["standard"], cellsAcross=d["cellsAcross"],
+                preset="custom")
+
+
+def preset_controls(controls):
+    """Text of system/presetControls (included by controlDict)."""
+    lines = ["// preset %s: %d cells across the silo\n"
+             % (controls["preset"], controls["cellsAcross"])]
+    lines.append("maxCo           %g;\n" % controls["maxCo"])
+    lines.append("maxAlphaCo      %g;\n" % controls["maxCo"])
+    lines.append("// Viscous number nu dt/dx^2 (docs/numerics.md)\n")
+    lines.append("maxViscousNo    %g;\n" % controls["maxViscousNo"])
+    return HEADER % "presetControls" + "".join(lines)
 
 
 def write_case_dicts(case):
     geo = read_silo_dict(case)
+    with open(os.path.join(case, "system", "presetControls"), "w") as f:
+        f.write(preset_controls(geo.controls))
     with open(os.path.join(case, "system", "blockMeshDict"), "w") as f:
         f.write(geo.block_mesh_dict())
     with open(os.path.join(case, "system", "setFieldsDict"), "w") as f:
@@ -283,7 +338,8 @@ def main(argv=None):
     except GeometryError as err:
         print("silomesh: ERROR: %s" % err, file=sys.stderr)
         return 1
-    print("silomesh: " + geo.summary())
+    print("silomesh: preset %s; %s"
+          % (geo.controls["preset"], geo.summary()))
     return 0
 
 

@@ -55,11 +55,24 @@ def _edit(path, key, value):
         f.write(s2)
 
 
+def _replace_line(path, key, line):
+    with open(path) as f:
+        s = f.read()
+    s2, n = re.subn(r"(?m)^\s*%s\s+[^;]+;.*$" % re.escape(key), line, s)
+    if n != 1:
+        raise RuntimeError("%s: entry %s found %d times" % (path, key, n))
+    with open(path, "w") as f:
+        f.write(s2)
+
+
 def make_case(case, tutorial, key, value, args):
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", tutorial), case)
     _edit(os.path.join(case, "system", "siloDict"), key, repr(value))
-    _edit(os.path.join(case, "system", "siloDict"), "cellsAcross",
-          str(args.cells))
+    silo = os.path.join(case, "system", "siloDict")
+    if args.cells is not None:
+        _replace_line(silo, "preset", "cellsAcross     %d;" % args.cells)
+    else:
+        _edit(silo, "preset", args.preset)
     _edit(os.path.join(case, "system", "controlDict"), "endTime",
           repr(args.end_time))
     tp = os.path.join(case, "constant", "transportProperties")
@@ -117,7 +130,10 @@ def main(argv=None):
     ap.add_argument("--friction", choices=sorted(FRICTION),
                     default="medium")
     ap.add_argument("--eta-max", type=float, default=None)
-    ap.add_argument("--cells", type=int, default=128)
+    ap.add_argument("--preset", choices=("coarse", "standard", "fine"),
+                    default="standard")
+    ap.add_argument("--cells", type=int, default=None,
+                    help="cells across the silo instead of a preset")
     ap.add_argument("--end-time", type=float, default=16.0)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("-np", dest="np_", type=int, default=1)

@@ -40,7 +40,7 @@ def coarse_silo():
         assert n == 1, (rel, pattern)
         open(path, "w").write(s2)
 
-    edit("system/siloDict", r"(?m)^cellsAcross\s+\d+;", "cellsAcross 64;")
+    edit("system/siloDict", r"(?m)^preset\s+\w+;", "cellsAcross 64;")
     edit("system/controlDict", r"(?m)^endTime\s+[^;]+;", "endTime 5;")
     edit("system/controlDict", r"(?m)^writeInterval\s+[^;]+;", "writeInterval 5;")
     run("/usr/bin/python3 -m silofoam.silomesh .", case, log="log.silomesh")

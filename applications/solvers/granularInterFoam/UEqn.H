@@ -17,6 +17,13 @@
         fvOptions(rho, U)
     );
 
+    // Hele-Shaw front/back wall friction, paper Eq. (wall_NS): the implicit
+    // sink F p+ U/|U| of the grains (HeleShaw.H); nothing for type none
+    if (wallFriction->active())
+    {
+        UEqn += fvm::Sp(wallFriction->Sp(U), U);
+    }
+
     UEqn.relax();
 
     fvOptions.constrain(UEqn);

@@ -104,6 +104,12 @@ autoPtr<incompressible::turbulenceModel> turbulence
 #include "readGranularProperties.H"
 #include "ghSplit.H"
 
+// Front/back wall friction (granularProperties/wallFriction; none if absent)
+autoPtr<wallFrictionModel> wallFriction
+(
+    wallFrictionModel::New(granularProps, alpha1, p)
+);
+
 p == p_rgh + rho*gh;
 
 label pRefCell = 0;

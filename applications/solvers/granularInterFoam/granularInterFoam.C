@@ -54,6 +54,7 @@ Description
 #include "CorrectPhi.H"
 #include "fvcSmooth.H"
 #include "granularProperties.H"
+#include "wallFrictionModel.H"
 #include "solutionGuard.H"
 #include "viscousTransposeTerm.H"
 #include "stopSignals.H"

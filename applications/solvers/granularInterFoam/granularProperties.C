@@ -11,7 +11,8 @@
 const Foam::wordList Foam::granularProperties::keywords
 ({
     "bodyForceDirection",
-    "viscousTranspose"
+    "viscousTranspose",
+    "wallFriction"
 });
 
 const Foam::Enum<Foam::granularProperties::transposeForm>

@@ -19,6 +19,14 @@ Usage
         // Optional: form of div(eta (grad U)^T): etaDifference (default),
         // interFoam or none; see viscousTransposeTerm.H
         viscousTranspose   etaDifference;
+
+        // Optional: front/back wall friction (wallFrictionModel.H); none
+        // if absent
+        wallFriction
+        {
+            type    HeleShaw;
+            F       0.5;
+        }
     \endverbatim
 
 SourceFiles

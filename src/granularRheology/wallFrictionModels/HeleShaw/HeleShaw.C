@@ -1,0 +1,87 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+\*---------------------------------------------------------------------------*/
+
+#include "HeleShaw.H"
+#include "granularEntryChecks.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace wallFrictionModels
+{
+    defineTypeNameAndDebug(HeleShaw, 0);
+    addToRunTimeSelectionTable(wallFrictionModel, HeleShaw, dictionary);
+}
+}
+
+const Foam::scalar Foam::wallFrictionModels::HeleShaw::UregDefault = 1e-4;
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::wallFrictionModels::HeleShaw::HeleShaw
+(
+    const dictionary& dict,
+    const volScalarField& alpha,
+    const volScalarField& p
+)
+:
+    wallFrictionModel(dict, alpha, p),
+    F_("F", dimless/dimLength, Zero),
+    Ureg_("Ureg", dimVelocity, UregDefault)
+{
+    using namespace granularEntryChecks;
+
+    checkKeywords(dict, {"type", "F", "mu_w", "Wd", "Ureg"});
+
+    const bool hasF = dict.found("F");
+    const bool hasMuW = dict.found("mu_w") || dict.found("Wd");
+    if (hasF == hasMuW)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Dictionary " << dict.name() << ": give either 'F' or both "
+            << "'mu_w' and 'Wd' (F = 2 mu_w/Wd)"
+            << (hasF ? ", not both." : ".") << nl
+            << "    allowed: F in [0, inf), or mu_w in [0, inf) and"
+            << " Wd in (0, inf)" << nl
+            << exit(FatalIOError);
+    }
+    if (hasF)
+    {
+        F_.value() = readScalar(dict, "F", range::ge(0));
+    }
+    else
+    {
+        const scalar muW = readScalar(dict, "mu_w", range::ge(0));
+        const scalar Wd = readScalar(dict, "Wd", range::gt(0));
+        F_.value() = 2*muW/Wd;
+    }
+    if (dict.found("Ureg"))
+    {
+        Ureg_.value() = readScalar(dict, "Ureg", range::gt(0));
+    }
+
+    Info<< "    HeleShaw wall friction: F = " << F_.value()
+        << ", Ureg = " << Ureg_.value() << nl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::volScalarField>
+Foam::wallFrictionModels::HeleShaw::Sp(const volVectorField& U) const
+{
+    const dimensionedScalar pZero(p_.dimensions(), Zero);
+
+    return tmp<volScalarField>::New
+    (
+        "wallFrictionSp",
+        alpha_*F_*max(p_, pZero)/max(mag(U), Ureg_)
+    );
+}
+
+
+// ************************************************************************* //
