@@ -5,6 +5,7 @@ str -> as is (so "uniform 0" or "(0 -1 0)" pass through), numbers -> repr.
 """
 
 import os
+import re
 import subprocess
 
 HEADER = """FoamFile
@@ -86,11 +87,12 @@ def _read_internal(path, vector):
         return np.array([float(val)])
     # nonuniform List<...> N ( ... )
     j = rest.index("(")
-    k = rest.index("\n)", j)
+    end = rest.index(";", j)
+    k = rest.rfind(")", j, end)         # the list's closing bracket
     body = rest[j + 1:k]
     if vector:
-        rows = [r.strip().strip("()") for r in body.strip().splitlines()]
-        return np.array([[float(x) for x in r.split()] for r in rows if r])
+        return np.array([[float(x) for x in r.split()]
+                         for r in re.findall(r"\(([^()]*)\)", body)])
     return np.array([float(x) for x in body.split()])
 
 

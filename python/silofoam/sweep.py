@@ -58,7 +58,7 @@ def _edit(path, key, value):
 def _replace_line(path, key, line):
     with open(path) as f:
         s = f.read()
-    s2, n = re.subn(r"(?m)^\s*%s\s+[^;]+;.*$" % re.escape(key), line, s)
+    s2, n = re.subn(r"(?m)^\s*%s\s+[^;]+;.*$" % key, line, s)
     if n != 1:
         raise RuntimeError("%s: entry %s found %d times" % (path, key, n))
     with open(path, "w") as f:
@@ -81,6 +81,27 @@ def make_case(case, tutorial, key, value, args):
     _edit(tp, "dmu", repr(dmu))
     if args.eta_max is not None:
         _edit(tp, "etaMax", repr(args.eta_max))
+    if args.nonlocal_A is not None:
+        _replace_line(tp, "transportModel(?=\\s+muI;)",
+                      "    transportModel  %s;"
+                      % ("nonlocalFluidity" if args.nonlocal_A > 0
+                         else "muI"))
+        _edit(tp, "A", repr(args.nonlocal_A))
+    if args.xi_max is not None:
+        _edit(tp, "xiMax", repr(args.xi_max))
+    if args.wall_friction is not None:
+        gp = os.path.join(case, "constant", "granularProperties")
+        with open(gp) as f:
+            s = f.read()
+        block = ("wallFriction\n{\n    type            HeleShaw;\n"
+                 "    F               %r;\n}" % args.wall_friction
+                 if args.wall_friction > 0 else
+                 "wallFriction\n{\n    type            none;\n}")
+        s2, n = re.subn(r"(?ms)^wallFriction\s*\{.*?^\}", block, s)
+        if n != 1:
+            raise RuntimeError("%s: no wallFriction block" % gp)
+        with open(gp, "w") as f:
+            f.write(s2)
 
 
 def case_script(case, np_):
@@ -130,6 +151,13 @@ def main(argv=None):
     ap.add_argument("--friction", choices=sorted(FRICTION),
                     default="medium")
     ap.add_argument("--eta-max", type=float, default=None)
+    ap.add_argument("--nonlocal-A", type=float, default=None, metavar="A",
+                    help="nonlocalFluidity with this A (0: muI)")
+    ap.add_argument("--xi-max", type=float, default=None,
+                    help="nonlocalFluidity cap on xi (d)")
+    ap.add_argument("--wall-friction", type=float, default=None,
+                    metavar="F", help="Hele-Shaw wall friction F = 2 mu_w/W_d"
+                    " (0: type none)")
     ap.add_argument("--preset", choices=("coarse", "standard", "fine"),
                     default="standard")
     ap.add_argument("--cells", type=int, default=None,
@@ -152,6 +180,12 @@ def main(argv=None):
     if a.values:
         values = [float(v) for v in a.values.split(",")]
     name = a.sweep if a.sweep == "beverloo" else "dip_" + a.friction
+    if a.wall_friction is not None:
+        name += "_F%g" % a.wall_friction
+    if a.nonlocal_A is not None:
+        name += "_A%g" % a.nonlocal_A
+    if a.xi_max is not None:
+        name += "_xiMax%g" % a.xi_max
     top = os.path.abspath(a.dir or os.path.join(ROOT, "run", "sweeps",
                                                 name))
     os.makedirs(top, exist_ok=True)

@@ -38,7 +38,7 @@ def reference_eta(gamma, p, c=MEDIUM, rho=RHO):
     return min(mu * p / gamma, c["etaMax"])
 
 
-def make_rheometer_case(path, coeffs=None, rho=RHO):
+def make_rheometer_case(path, coeffs=None, rho=RHO, model="muI"):
     allPatch = {"box": ("patch", ["xmin", "xmax", "ymin", "ymax", "zmin",
                                   "zmax"], {})}
     write_dict(os.path.join(path, "system", "blockMeshDict"),
@@ -60,7 +60,7 @@ def make_rheometer_case(path, coeffs=None, rho=RHO):
         "phase": "grains",
         "points": "(" + " ".join("(%r %r)" % pt for pt in POINTS) + ")"})
     write_dict(os.path.join(path, "constant", "transportProperties"),
-               transport_properties(coeffs, rho_grains=rho))
+               transport_properties(coeffs, rho_grains=rho, model=model))
     run("blockMesh", path, log="log.blockMesh")
 
 

@@ -22,6 +22,9 @@ Usage
     \verbatim
         phase   grains;               // phase of transportProperties
         points  ((1 10) (0.01 1e-3) (5 0) (2 -1));   // (gammaDot p) pairs
+        write   false;    // optional: write the model's fields (nu, and
+                          // e.g. the fluidity of nonlocalFluidity) of the
+                          // last point to the start time directory
     \endverbatim
     then run \c granularRheometer in the case.
 
@@ -30,6 +33,7 @@ Usage
 #include "fvCFD.H"
 #include "viscosityModel.H"
 #include "Tuple2.H"
+#include "granularEntryChecks.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -128,6 +132,19 @@ int main(int argc, char *argv[])
         Sout<< "rheometer " << gammaDot << ' '
             << pt.second() << ' ' << nu0 << ' ' << rho*nu0 << ' '
             << spread << endl;
+    }
+
+    // Optional: write the model's fields of the last point (e.g. the
+    // fluidity of nonlocalFluidity) to the start time directory
+    if
+    (
+        rheometerDict.found("write")
+     && granularEntryChecks::readSwitch(rheometerDict, "write")
+    )
+    {
+        runTime.writeNow();
+        Info<< "Wrote the fields of the last point to "
+            << runTime.timePath() << nl;
     }
 
     Info<< nl << "End" << nl << endl;

@@ -1,0 +1,349 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+\*---------------------------------------------------------------------------*/
+
+#include "nonlocalFluidity.H"
+#include "granularCompat.H"
+#include "fvm.H"
+#include "wallFvPatch.H"
+#include "zeroGradientFvPatchFields.H"
+#include "fixedValueFvPatchFields.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+    defineTypeNameAndDebug(nonlocalFluidity, 0);
+    addToRunTimeSelectionTable(viscosityModel, nonlocalFluidity, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+const Foam::dictionary& Foam::viscosityModels::nonlocalFluidity::coeffs
+(
+    const dictionary& viscosityProperties
+) const
+{
+    const dictionary& dict =
+        viscosityProperties.optionalSubDict(typeName + "Coeffs");
+
+    if (&dict != &viscosityProperties)
+    {
+        wordList allowed(muIRheology::keywords);
+        allowed.append(wordList({"A", "xiMax", "writeFields"}));
+        granularEntryChecks::checkKeywords(dict, allowed);
+    }
+    return dict;
+}
+
+
+void Foam::viscosityModels::nonlocalFluidity::readNonlocal
+(
+    const dictionary& dict
+)
+{
+    using namespace granularEntryChecks;
+
+    A_ = readScalar(dict, "A", range::ge(0));
+    xiMax_ = readScalar(dict, "xiMax", range::gt(0));
+    writeFields_ = dict.found("writeFields") && readSwitch(dict, "writeFields");
+
+    if (A_ > 0 && !(rheology_.dMu() > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'dmu' in dictionary " << dict.name() << " = "
+            << rheology_.dMu() << ": the cooperativity length xi divides by"
+            << " dmu, so A > 0 needs dmu > 0." << nl
+            << "    allowed range: (0, inf) when A > 0" << nl
+            << exit(FatalIOError);
+    }
+
+    const IOobject::writeOption w =
+        writeFields_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
+    gLoc_.writeOpt() = w;
+    xi_.writeOpt() = w;
+
+    Info<< typeName << '(' << viscosityProperties_.dictName() << "): A = "
+        << A_ << ", xiMax = " << xiMax_
+        << (A_ > 0 ? "" : " (A = 0: local mu(I), no fluidity solve)") << nl;
+}
+
+
+Foam::wordList Foam::viscosityModels::nonlocalFluidity::fluidityPatchTypes
+(
+    const fvMesh& mesh
+)
+{
+    wordList types(mesh.boundary().size());
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& patch = mesh.boundary()[patchi];
+        if (isA<wallFvPatch>(patch))
+        {
+            types[patchi] = fixedValueFvPatchScalarField::typeName;
+        }
+        else if (polyPatch::constraintType(patch.type()))
+        {
+            types[patchi] = patch.type();
+        }
+        else
+        {
+            types[patchi] = zeroGradientFvPatchScalarField::typeName;
+        }
+    }
+    return types;
+}
+
+
+const Foam::volScalarField&
+Foam::viscosityModels::nonlocalFluidity::pressure() const
+{
+    const volScalarField* pPtr = U_.db().findObject<volScalarField>("p");
+
+    if (!pPtr)
+    {
+        FatalErrorInFunction
+            << "viscosity model " << typeName << " for phase "
+            << viscosityProperties_.dictName()
+            << " needs the pressure field 'p', which is not registered."
+            << nl << "    Use granularInterFoam (it creates p before the"
+            << " mixture)." << exit(FatalError);
+    }
+    return *pPtr;
+}
+
+
+void Foam::viscosityModels::nonlocalFluidity::calcNu()
+{
+    const volScalarField& p = pressure();
+    const volScalarField gammaDot(muIRheology::shearRate(U_));
+    const dimensionedScalar rho("rho", dimDensity, rheology_.rho());
+
+    if (A_ == 0)
+    {
+        // Local limit: the muI viscosity itself, and g = g_loc
+        nu_ = rheology_.eta(gammaDot, p)/rho;
+        nu_.correctBoundaryConditions();
+        if (writeFields_ && U_.time().writeTime())
+        {
+            const volScalarField mu(rheology_.mu(gammaDot, p));
+            gLoc_ = gammaDot/max(mu, dimensionedScalar("small", dimless, SMALL));
+            g_ = gLoc_;
+            xi_ = dimensionedScalar(dimLength, Zero);
+        }
+        return;
+    }
+
+    const volScalarField mu(rheology_.mu(gammaDot, p));
+
+    // Local fluidity |gammaDot|/mu(I), paper: |gammaDot| = mu g
+    gLoc_ = gammaDot/max(mu, dimensionedScalar("small", dimless, SMALL));
+
+    // Cooperativity length, paper Eq. (non_local) times d, capped at xiMax
+    const scalar muS = rheology_.muS();
+    const scalar dMu = rheology_.dMu();
+    const scalar Ad = A_*rheology_.d();
+    const scalar xiMaxSqr = sqr(xiMax_);
+    const auto xiSqrOf = [=](scalar m)
+    {
+        const scalar excess = m - muS;
+        const scalar num = sqr(Ad)*max(muS + dMu - m, scalar(0));
+        // xi^2 = num/(dmu excess) <= xiMax^2, written without dividing by 0
+        return (num >= xiMaxSqr*dMu*excess) ? xiMaxSqr : num/(dMu*excess);
+    };
+
+    volScalarField xiSqr
+    (
+        IOobject("xiSqr", U_.time().timeName(), U_.mesh()),
+        U_.mesh(),
+        dimensionedScalar(sqr(dimLength), Zero)
+    );
+    forAll(xiSqr, celli)
+    {
+        xiSqr[celli] = xiSqrOf(mu[celli]);
+    }
+    forAll(xiSqr.boundaryField(), patchi)
+    {
+        scalarField& xb = xiSqr.boundaryFieldRef()[patchi];
+        const scalarField& mb = mu.boundaryField()[patchi];
+        forAll(xb, facei)
+        {
+            xb[facei] = xiSqrOf(mb[facei]);
+        }
+    }
+    xi_ = sqrt(xiSqr);
+
+    // g - xi^2 laplacian(g) = g_loc (paper: g = g_loc + xi^2 laplacian(g))
+    fvScalarMatrix gEqn
+    (
+        fvm::Sp(dimensionedScalar("one", dimless, 1), g_)
+      - xiSqr.internalField()*fvm::laplacian(g_)
+     ==
+        gLoc_
+    );
+    gEqn.solve();
+
+    // Guard g >= 0 (the exact solution is; a slightly negative value is
+    // round-off of the solve): clip and report how many cells
+    label nClipped = 0;
+    forAll(g_, celli)
+    {
+        if (g_[celli] < 0)
+        {
+            g_[celli] = 0;
+            ++nClipped;
+        }
+    }
+    reduce(nClipped, sumOp<label>());
+    g_.correctBoundaryConditions();
+    if (nClipped)
+    {
+        Info<< typeName << '(' << viscosityProperties_.dictName()
+            << "): clipped g < 0 in " << nClipped << " cells" << endl;
+    }
+
+    // eta* = p+/g, capped at etaMax as in mu(I)
+    const dimensionedScalar pZero(p.dimensions(), Zero);
+    const dimensionedScalar etaMax
+    (
+        "etaMax", dimDynamicViscosity, rheology_.etaMax()
+    );
+    const dimensionedScalar gSmall("gSmall", g_.dimensions(), VSMALL);
+    const volScalarField pPlus(max(p, pZero));
+
+    nu_ = pPlus/max(g_, pPlus/etaMax + gSmall)/rho;
+    nu_.correctBoundaryConditions();
+
+    if (writeFields_ && U_.time().writeTime())
+    {
+        volScalarField ratio
+        (
+            IOobject
+            (
+                "fluidityRatio." + viscosityProperties_.dictName(),
+                U_.time().timeName(),
+                U_.mesh()
+            ),
+            g_/max(gLoc_, gSmall)
+        );
+        ratio.write();
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::viscosityModels::nonlocalFluidity::nonlocalFluidity
+(
+    const word& name,
+    const dictionary& viscosityProperties,
+    const volVectorField& U,
+    const surfaceScalarField& phi
+)
+:
+    viscosityModel(name, viscosityProperties, U, phi),
+    rheology_
+    (
+        coeffs(viscosityProperties),
+        granularEntryChecks::readScalar
+        (
+            viscosityProperties, "rho", granularEntryChecks::range::gt(0)
+        )
+    ),
+    A_(0),
+    xiMax_(1),
+    writeFields_(false),
+    nu_
+    (
+        IOobject
+        (
+            name,
+            U_.time().timeName(),
+            U_.db(),
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        U_.mesh(),
+        dimensionedScalar(dimViscosity, Zero)
+    ),
+    g_
+    (
+        IOobject
+        (
+            "fluidity." + viscosityProperties.dictName(),
+            U_.time().timeName(),
+            U_.db(),
+            IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        ),
+        U_.mesh(),
+        dimensionedScalar(dimless/dimTime, Zero),
+        fluidityPatchTypes(U_.mesh())
+    ),
+    gLoc_
+    (
+        IOobject
+        (
+            "fluidityLocal." + viscosityProperties.dictName(),
+            U_.time().timeName(),
+            U_.db(),
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        U_.mesh(),
+        dimensionedScalar(dimless/dimTime, Zero)
+    ),
+    xi_
+    (
+        IOobject
+        (
+            "xi." + viscosityProperties.dictName(),
+            U_.time().timeName(),
+            U_.db(),
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        U_.mesh(),
+        dimensionedScalar(dimLength, Zero)
+    )
+{
+    if (g_.headerOk())
+    {
+        Info<< typeName << ": boundary conditions of " << g_.name()
+            << " from its field file" << nl;
+    }
+    readNonlocal(coeffs(viscosityProperties));
+    calcNu();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::viscosityModels::nonlocalFluidity::read
+(
+    const dictionary& viscosityProperties
+)
+{
+    viscosityModel::read(viscosityProperties);
+
+    const dictionary& dict = coeffs(viscosityProperties);
+    rheology_.read
+    (
+        dict,
+        granularEntryChecks::readScalar
+        (
+            viscosityProperties, "rho", granularEntryChecks::range::gt(0)
+        )
+    );
+    readNonlocal(dict);
+
+    return true;
+}
+
+
+// ************************************************************************* //

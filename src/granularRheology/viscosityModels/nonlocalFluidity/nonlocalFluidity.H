@@ -1,0 +1,197 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+Class
+    Foam::viscosityModels::nonlocalFluidity
+
+Description
+    Nonlocal granular fluidity (paper Section "Non-local effects"): the local
+    fluidity g_loc = |gammaDot|/mu(I) of the mu(I) rheology is spread by
+
+        g - xi^2 laplacian(g) = g_loc,
+
+        xi = A d sqrt((mu_s + dmu - mu)/(dmu (mu - mu_s))),   xi <= xiMax,
+
+    and the viscosity is eta = p+/g, capped at etaMax like mu(I):
+    eta* = p+/max(g, p+/etaMax + VSMALL).
+
+    - The paper's Eq. (non_local) has no length; xi must be one, so A is
+      multiplied by the grain diameter d (A is dimensionless).
+    - xi diverges as mu -> mu_s (I -> 0, static zones): it is capped at
+      xiMax (a length), and Q is sensitive to the cap (docs/choosing-models).
+    - The equation is solved in the paper's non-conservative form: each
+      row of g - laplacian(g) is scaled by xi^2, so a cell with xi = 0 gives
+      g = g_loc exactly.  The matrix is asymmetric: fvSolution needs an
+      asymmetric solver (e.g. PBiCGStab) for the field fluidity.<phase>.
+    - Boundary conditions: read from <time>/fluidity.<phase> if present;
+      otherwise g = 0 on wall patches (no slip, infinite viscosity) and
+      zero normal gradient on every other patch (openings, top), constraint
+      patches (empty, cyclic, processor) keep their type.
+    - In the air and at the free surface p -> 0, so I -> inf, mu -> mu_s +
+      dmu and xi -> 0: there g = g_loc (local) and eta* -> 0; the air's own
+      viscosity takes over through the mixture's alpha weighting.
+    - g >= 0 is guarded: negative values after the solve are set to zero
+      and counted in the log, next to the solver's residuals.
+    - A = 0 skips the solve: the viscosity is that of muI, bit for bit.
+
+Usage
+    In constant/transportProperties:
+    \verbatim
+        grains
+        {
+            transportModel  nonlocalFluidity;
+            rho             1;
+            nonlocalFluidityCoeffs
+            {
+                mu_s        0.62;
+                dmu         0.48;     // > 0 when A > 0
+                I0          0.6;
+                d           1;
+                etaMax      1800;
+                A           0.5;      // nonlocal amplitude  [0, inf)
+                xiMax       20;       // cap on xi (a length) (0, inf)
+                writeFields false;    // optional: fluidity, fluidityLocal,
+                                      // xi, fluidityRatio (g/g_loc)
+            }
+        }
+    \endverbatim
+    and in system/fvSolution:
+    \verbatim
+        "fluidity.*"
+        {
+            solver          PBiCGStab;
+            preconditioner  DILU;
+            tolerance       1e-8;
+            relTol          0;
+        }
+    \endverbatim
+
+SourceFiles
+    nonlocalFluidity.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef viscosityModels_nonlocalFluidity_H
+#define viscosityModels_nonlocalFluidity_H
+
+#include "viscosityModel.H"
+#include "muIRheology.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class nonlocalFluidity Declaration
+\*---------------------------------------------------------------------------*/
+
+class nonlocalFluidity
+:
+    public viscosityModel
+{
+    // Private Data
+
+        //- The local rheology (coefficients and kernels)
+        muIRheology rheology_;
+
+        //- Nonlocal amplitude A (xi = A d sqrt(...))
+        scalar A_;
+
+        //- Cap on the cooperativity length xi
+        scalar xiMax_;
+
+        //- Write fluidityLocal, xi and fluidityRatio
+        bool writeFields_;
+
+        //- Kinematic viscosity eta*/rho
+        volScalarField nu_;
+
+        //- Fluidity g (the paper's g) [1/s]
+        volScalarField g_;
+
+        //- Local fluidity g_loc = |gammaDot|/mu(I) [1/s]
+        volScalarField gLoc_;
+
+        //- Cooperativity length xi (capped) [m]
+        volScalarField xi_;
+
+
+    // Private Member Functions
+
+        //- The coefficient dictionary, keyword-checked
+        const dictionary& coeffs(const dictionary& viscosityProperties) const;
+
+        //- Read A, xiMax and writeFields and check them
+        void readNonlocal(const dictionary& coeffs);
+
+        //- Boundary types of g when no field file is given
+        static wordList fluidityPatchTypes(const fvMesh& mesh);
+
+        //- The registered pressure (FatalError if absent)
+        const volScalarField& pressure() const;
+
+        //- Update gLoc_, xi_, g_ and nu_
+        void calcNu();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("nonlocalFluidity");
+
+
+    // Constructors
+
+        //- Construct from components
+        nonlocalFluidity
+        (
+            const word& name,
+            const dictionary& viscosityProperties,
+            const volVectorField& U,
+            const surfaceScalarField& phi
+        );
+
+
+    //- Destructor
+    virtual ~nonlocalFluidity() = default;
+
+
+    // Member Functions
+
+        //- The rheology
+        const muIRheology& rheology() const { return rheology_; }
+
+        //- The fluidity g
+        const volScalarField& fluidity() const { return g_; }
+
+        //- Return the laminar viscosity
+        virtual tmp<volScalarField> nu() const { return nu_; }
+
+        //- Return the laminar viscosity for patch
+        virtual tmp<scalarField> nu(const label patchi) const
+        {
+            return nu_.boundaryField()[patchi];
+        }
+
+        //- Correct the laminar viscosity (one solve for g when A > 0)
+        virtual void correct() { calcNu(); }
+
+        //- Read transportProperties dictionary
+        virtual bool read(const dictionary& viscosityProperties);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace viscosityModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
