@@ -1,5 +1,7 @@
-"""Every muI coefficient with an invalid value: non-zero exit and a message
-that names the entry (and, for a bad value, the allowed range)."""
+"""Every coefficient of the muI and nonlocalFluidity viscosity models with
+an invalid value: non-zero exit and a message that names the entry (and,
+for a bad value, the allowed range).  The shared mu(I) coefficients are
+checked for both models."""
 
 import os
 
@@ -28,15 +30,35 @@ BAD = [
 ]
 
 
-@pytest.mark.parametrize("label,edits,expect", BAD, ids=[b[0] for b in BAD])
-def test_bad_coefficient(case_dir, label, edits, expect):
-    coeffs = dict(MEDIUM)
+NONLOCAL = dict(MEDIUM, A=0.5, xiMax=10)
+
+BAD_NONLOCAL = [
+    ("A_negative", {"A": -0.5}, ["'A'", "-0.5", "[0, inf)"]),
+    ("A_missing", {"A": None}, ["Missing entry 'A'"]),
+    ("A_word", {"A": "strong"}, ["'A'", "not a number"]),
+    ("xiMax_zero", {"xiMax": 0}, ["xiMax", "(0, inf)"]),
+    ("xiMax_negative", {"xiMax": -10}, ["xiMax", "(0, inf)"]),
+    ("xiMax_missing", {"xiMax": None}, ["Missing entry 'xiMax'"]),
+    ("xiMax_misspelled", {"xiMax": None, "ximax": 10},
+     ["Unknown entry 'ximax'"]),
+    ("dmu_zero_with_A", {"dmu": 0}, ["dmu", "A > 0"]),
+]
+
+CASES = ([("muI", MEDIUM) + b for b in BAD]
+         + [("nonlocalFluidity", NONLOCAL) + b for b in BAD]
+         + [("nonlocalFluidity", NONLOCAL) + b for b in BAD_NONLOCAL])
+
+
+@pytest.mark.parametrize("model,base,label,edits,expect", CASES,
+                         ids=["%s-%s" % (c[0], c[2]) for c in CASES])
+def test_bad_coefficient(case_dir, model, base, label, edits, expect):
+    coeffs = dict(base)
     for k, v in edits.items():
         if v is None:
             coeffs.pop(k, None)
         else:
             coeffs[k] = v
-    make_rheometer_case(case_dir, coeffs=coeffs)
+    make_rheometer_case(case_dir, coeffs=coeffs, model=model)
     rc, out = run("granularRheometer", case_dir, check=False)
     assert rc != 0, out[-2000:]
     for text in expect:

@@ -4,8 +4,15 @@
     // part in the form chosen in granularProperties (viscousTransposeTerm.H)
     MRF.correctBoundaryVelocity(U);
 
-    // Mixture dynamic viscosity: alpha-weighted eta of grains and air
-    const volScalarField muEff("muEff", rho*turbulence->nuEff());
+    // Mixture dynamic viscosity: alpha-weighted eta of grains and air (with
+    // dilatancy weighted by the medium fraction, linearDilatancy.H)
+    const volScalarField muEff
+    (
+        "muEff",
+        dilatancy->active()
+      ? mediumViscosity(dilatancy->mediumFraction(), mixture)
+      : rho*turbulence->nuEff()
+    );
 
     fvVectorMatrix UEqn
     (

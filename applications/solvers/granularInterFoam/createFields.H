@@ -134,6 +134,12 @@ if (p_rgh.needReference())
     p_rgh = p - rho*gh;
 }
 
+// Dilatancy of the grains, from the real pressure (granularProperties/dilatancy; none if absent)
+autoPtr<dilatancyModel> dilatancy
+(
+    dilatancyModel::New(granularProps, mixture.nuModel1(), alpha1, U, p)
+);
+
 mesh.setFluxRequired(p_rgh.name());
 mesh.setFluxRequired(alpha1.name());
 

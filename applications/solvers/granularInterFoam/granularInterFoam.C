@@ -55,6 +55,8 @@ Description
 #include "fvcSmooth.H"
 #include "granularProperties.H"
 #include "wallFrictionModel.H"
+#include "dilatancyModel.H"
+#include "mediumViscosity.H"
 #include "solutionGuard.H"
 #include "viscousTransposeTerm.H"
 #include "stopSignals.H"
@@ -178,6 +180,12 @@ int main(int argc, char *argv[])
             #include "alphaEqnSubCycle.H"
 
             mixture.correct();
+
+            // Packing fraction phi(I) of the dilatancy model (pEqn.H)
+            if (dilatancy->active())
+            {
+                dilatancy->correct();
+            }
 
             if (pimple.frozenFlow())
             {

@@ -12,7 +12,8 @@ const Foam::wordList Foam::granularProperties::keywords
 ({
     "bodyForceDirection",
     "viscousTranspose",
-    "wallFriction"
+    "wallFriction",
+    "dilatancy"
 });
 
 const Foam::Enum<Foam::granularProperties::transposeForm>

@@ -27,6 +27,16 @@ Usage
             type    HeleShaw;
             F       0.5;
         }
+
+        // Optional: dilatancy phi(I) and its volume source
+        // (dilatancyModel.H); none if absent
+        dilatancy
+        {
+            type    linear;
+            phiMax  0.6;
+            phiMin  0.2;
+            phiG    0.2;
+        }
     \endverbatim
 
 SourceFiles

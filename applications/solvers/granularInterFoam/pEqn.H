@@ -43,6 +43,13 @@
             fvm::laplacian(rAUf, p_rgh) == fvc::div(phiHbyA)
         );
 
+        // Dilatancy, paper "source term": div(U) = -(1/phi) Dphi/Dt in the
+        // grains (linearDilatancy.H); nothing for type none
+        if (dilatancy->active())
+        {
+            p_rghEqn += dilatancy->divU();
+        }
+
         p_rghEqn.setReference(pRefCell, getRefCellValue(p_rgh, pRefCell));
 
         p_rghEqn.solve(mesh.solver(p_rgh.select(pimple.finalInnerIter())));

@@ -118,6 +118,28 @@ Foam::muIRheology::shearRate(const volVectorField& U)
 }
 
 
+Foam::tmp<Foam::volScalarField>
+Foam::muIRheology::deviatoricShearRate(const volVectorField& U)
+{
+    const fvMesh& mesh = U.mesh();
+    const Vector<label>& solved = mesh.solutionD();
+    const direction diagonal[3] = {symmTensor::XX, symmTensor::YY,
+                                   symmTensor::ZZ};
+    symmTensor P(Zero);
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (solved[d] == 1)
+        {
+            P.component(diagonal[d]) = 1;
+        }
+    }
+    P /= mesh.nSolutionD();
+
+    const volSymmTensorField D(symm(fvc::grad(U)));
+    return sqrt(2.0)*mag(D - tr(D)*P);
+}
+
+
 Foam::tmp<Foam::volScalarField> Foam::muIRheology::I
 (
     const volScalarField& gammaDot,

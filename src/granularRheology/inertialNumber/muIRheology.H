@@ -133,6 +133,15 @@ public:
             //- |gammaDot| = sqrt(2 D:D)
             static tmp<volScalarField> shearRate(const volVectorField& U);
 
+            //- Shear rate of the deviatoric strain rate, sqrt(2 D':D'),
+            //  D' = D - (tr(D)/n) P, P the identity on the n solved
+            //  directions of the mesh (the volumetric rate of a dilating
+            //  medium is not shear); equals shearRate for div(U) = 0
+            static tmp<volScalarField> deviatoricShearRate
+            (
+                const volVectorField& U
+            );
+
             //- Inertial number field
             tmp<volScalarField> I
             (
