@@ -3,10 +3,13 @@
 It understands what siloFoam's own dictionaries use: ``key value;`` entries
 with numbers, words and strings, ``( ... )`` lists, nested ``{ ... }``
 sub-dictionaries, ``//`` and ``/* */`` comments and the FoamFile header.
-Macros (``$var``, ``#include``) are not expanded; a file using them is
+A keyword-level ``$name;`` (merge the sub-dictionary ``name`` of an
+enclosing scope) is expanded; other macros (``$var`` values, ``#include``)
+are not; a file using them is
 refused with a clear error rather than misread.
 """
 
+import copy
 import re
 
 __all__ = ["FoamDictError", "parse", "read"]
@@ -66,7 +69,7 @@ def _parse_list(toks):
     raise FoamDictError("unterminated list")
 
 
-def _parse_dict(toks, top):
+def _parse_dict(toks, top, parents=()):
     out = {}
     for key in toks:
         if key == "}":
@@ -75,14 +78,29 @@ def _parse_dict(toks, top):
             return out
         if key in "{}();":
             raise FoamDictError("expected a keyword, found %r" % key)
-        if key.startswith("$") or key.startswith("#"):
-            raise FoamDictError("macro %r is not supported here" % key)
+        if key.startswith("$") and len(key) > 1:
+            # '$name;' merges the sub-dictionary 'name' of this or an
+            # enclosing scope (OpenFOAM's keyword-level macro)
+            if next(toks, None) != ";":
+                raise FoamDictError("macro %r: only '$name;' is supported"
+                                    % key)
+            for scope in (out,) + tuple(reversed(parents)):
+                if isinstance(scope.get(key[1:]), dict):
+                    out.update(copy.deepcopy(scope[key[1:]]))
+                    break
+            else:
+                raise FoamDictError("macro %r: no sub-dictionary %r in scope"
+                                    % (key, key[1:]))
+            continue
+        if key.startswith("#"):
+            raise FoamDictError("directive %r is not supported here" % key)
         vals = []
         for tok in toks:
             if tok == "{":
                 if vals:
                     raise FoamDictError("bad entry %r" % key)
-                out[key] = _parse_dict(toks, top=False)
+                out[key] = _parse_dict(toks, top=False,
+                                       parents=parents + (out,))
                 break
             if tok == ";":
                 out[key] = vals[0] if len(vals) == 1 else vals

@@ -89,6 +89,20 @@ def make_case(case, tutorial, key, value, args):
         _edit(tp, "A", repr(args.nonlocal_A))
     if args.xi_max is not None:
         _edit(tp, "xiMax", repr(args.xi_max))
+    if args.phi_g is not None:
+        gp = os.path.join(case, "constant", "granularProperties")
+        with open(gp) as f:
+            s = f.read()
+        block = ("dilatancy\n{\n    type            linear;\n"
+                 "    phiMax          0.6;\n    phiMin          0.2;\n"
+                 "    phiG            %r;\n    relaxation      5;\n}"
+                 % args.phi_g if args.phi_g > 0 else
+                 "dilatancy\n{\n    type            none;\n}")
+        s2, n = re.subn(r"(?ms)^dilatancy\s*\{.*?^\}", block, s)
+        if n != 1:
+            raise RuntimeError("%s: no dilatancy block" % gp)
+        with open(gp, "w") as f:
+            f.write(s2)
     if args.wall_friction is not None:
         gp = os.path.join(case, "constant", "granularProperties")
         with open(gp) as f:
@@ -155,6 +169,8 @@ def main(argv=None):
                     help="nonlocalFluidity with this A (0: muI)")
     ap.add_argument("--xi-max", type=float, default=None,
                     help="nonlocalFluidity cap on xi (d)")
+    ap.add_argument("--phi-g", type=float, default=None,
+                    help="linear dilatancy with this phiG (0: type none)")
     ap.add_argument("--wall-friction", type=float, default=None,
                     metavar="F", help="Hele-Shaw wall friction F = 2 mu_w/W_d"
                     " (0: type none)")
@@ -182,6 +198,8 @@ def main(argv=None):
     name = a.sweep if a.sweep == "beverloo" else "dip_" + a.friction
     if a.wall_friction is not None:
         name += "_F%g" % a.wall_friction
+    if a.phi_g is not None:
+        name += "_phiG%g" % a.phi_g
     if a.nonlocal_A is not None:
         name += "_A%g" % a.nonlocal_A
     if a.xi_max is not None:

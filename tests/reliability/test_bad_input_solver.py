@@ -9,6 +9,9 @@ import pytest
 from foamcase import run, write_dict
 from verification.test_column_at_rest import make_column
 
+DIL = {"type": "linear", "phiMax": 0.6, "phiMin": 0.2, "phiG": 0.2,
+       "relaxation": 5}
+
 BAD = [
     ("unknown_key", {"bodyForceDirectoin": "(1 0 0)"},
      ["Unknown entry 'bodyForceDirectoin'"]),
@@ -39,6 +42,28 @@ BAD = [
      ["wallFriction", "heleShaw", "HeleShaw", "none"]),
     ("friction_none_with_F", {"wallFriction": {"type": "none", "F": 0.5}},
      ["Unknown entry 'F'", "wallFriction"]),
+    # dilatancy (linearDilatancy.H)
+    ("dilatancy_phiMin_above_phiMax",
+     {"dilatancy": dict(DIL, phiMin=0.7)}, ["dilatancy", "'phiMin'", "0.7",
+                                            "(0, 0.6)"]),
+    ("dilatancy_phiMin_equal_phiMax",
+     {"dilatancy": dict(DIL, phiMin=0.6)}, ["'phiMin'", "(0, 0.6)"]),
+    ("dilatancy_phiMax_above_one",
+     {"dilatancy": dict(DIL, phiMax=1.2)}, ["'phiMax'", "1.2", "(0, 1]"]),
+    ("dilatancy_phiMax_zero",
+     {"dilatancy": dict(DIL, phiMax=0)}, ["'phiMax'", "(0, 1]"]),
+    ("dilatancy_phiG_negative",
+     {"dilatancy": dict(DIL, phiG=-0.2)}, ["'phiG'", "-0.2", "[0, inf)"]),
+    ("dilatancy_relaxation_zero",
+     {"dilatancy": dict(DIL, relaxation=0)}, ["'relaxation'", "(0, inf)"]),
+    ("dilatancy_phiG_missing",
+     {"dilatancy": {k: v for k, v in DIL.items() if k != "phiG"}},
+     ["Missing entry 'phiG'"]),
+    ("dilatancy_misspelled",
+     {"dilatancy": dict(DIL, phi_g=0.2)}, ["Unknown entry 'phi_g'"]),
+    ("dilatancy_bad_type",
+     {"dilatancy": dict(DIL, type="quadratic")},
+     ["dilatancy", "quadratic", "linear", "none"]),
 ]
 
 
