@@ -12,14 +12,10 @@ exactly these settings (maxViscousNo 5) on 2026-12-12.  Tolerance 2 %.
 the logged outlet grain flux equals the initial volume to 1e-6.
 """
 
-import os
-import re
-import shutil
-
 import pytest
 
-from conftest import ROOT, WORK
 from foamcase import run
+from silocase import silo_case
 from silofoam import flowrate
 
 Q_REF = 4.821
@@ -28,25 +24,8 @@ Q_TOL = 0.02
 
 @pytest.fixture(scope="module")
 def coarse_silo():
-    case = os.path.join(WORK, "test_coarse_two_orifice", "case")
-    shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "twoOrifice"),
-                    case)
-
-    def edit(rel, pattern, repl):
-        path = os.path.join(case, rel)
-        s = open(path).read()
-        s2, n = re.subn(pattern, repl, s)
-        assert n == 1, (rel, pattern)
-        open(path, "w").write(s2)
-
-    edit("system/siloDict", r"(?m)^preset\s+\w+;", "cellsAcross 64;")
-    edit("system/controlDict", r"(?m)^endTime\s+[^;]+;", "endTime 5;")
-    edit("system/controlDict", r"(?m)^writeInterval\s+[^;]+;", "writeInterval 5;")
-    run("/usr/bin/python3 -m silofoam.silomesh .", case, log="log.silomesh")
-    run("blockMesh", case, log="log.blockMesh")
-    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
-    run("setFields", case, log="log.setFields")
+    case = silo_case("test_coarse_two_orifice", "case", cells=64,
+                     control={"endTime": 5, "writeInterval": 5})
     run("granularInterFoam", case, log="log.granularInterFoam")
     res, _ = flowrate.analyse(case, ["outletLeft", "outletRight"],
                               t_skip=1.0)

@@ -10,44 +10,22 @@ measured in the same test.  The frictionless coarse silo gives Q_hat ~ 30
 over this early window; the extreme F arrests it almost entirely.
 """
 
-import glob
 import os
-import re
-import shutil
 
 import numpy as np
 import pytest
 
-from conftest import ROOT, WORK
 from foamcase import read_internal_scalar, run
+from silocase import silo_case
 from silofoam import flowrate
 
 END = 5.0
 
 
 def silo(name, F):
-    case = os.path.join(WORK, "test_wall_friction_silo", name)
-    shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "twoOrifice"),
-                    case)
-
-    def edit(rel, pattern, repl):
-        path = os.path.join(case, rel)
-        s = open(path).read()
-        s2, n = re.subn(pattern, repl, s)
-        assert n == 1, (rel, pattern)
-        open(path, "w").write(s2)
-
-    edit("system/siloDict", r"(?m)^preset\s+\w+;", "preset coarse;")
-    edit("system/controlDict", r"(?m)^endTime\s+[^;]+;", "endTime %r;" % END)
-    edit("system/controlDict", r"(?m)^writeFormat\s+\w+;", "writeFormat ascii;")
-    if F:
-        edit("constant/granularProperties", r"(?m)^\s+type\s+none;",
-             "type HeleShaw; F %r;" % F)
-    run("/usr/bin/python3 -m silofoam.silomesh .", case, log="log.silomesh")
-    run("blockMesh", case, log="log.blockMesh")
-    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
-    run("setFields", case, log="log.setFields")
+    case = silo_case("test_wall_friction_silo", name, preset="coarse",
+                     control={"endTime": END, "writeFormat": "ascii"},
+                     friction=F)
     run("granularInterFoam", case, log="log.granularInterFoam")
     res, _ = flowrate.analyse(case, ["outletLeft", "outletRight"],
                               t_skip=2.0)

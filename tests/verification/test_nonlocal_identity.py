@@ -8,41 +8,18 @@ code), and the A = 0 run must not solve for the fluidity.
 """
 
 import os
-import re
-import shutil
 
 import numpy as np
-import pytest
 
-from conftest import ROOT, WORK
 from foamcase import read_internal_scalar, read_internal_vector, run
+from silocase import silo_case
 
 
 def silo(name, model):
-    case = os.path.join(WORK, "test_nonlocal_identity", name)
-    shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "twoOrifice"),
-                    case)
-
-    def edit(rel, pattern, repl):
-        path = os.path.join(case, rel)
-        s = open(path).read()
-        s2, n = re.subn(pattern, repl, s)
-        assert n == 1, (rel, pattern)
-        open(path, "w").write(s2)
-
-    edit("system/siloDict", r"(?m)^preset\s+\w+;", "cellsAcross 64;")
-    for key, val in (("endTime", "1"), ("writeInterval", "1"),
-                     ("writeFormat", "ascii"), ("writePrecision", "17")):
-        edit("system/controlDict", r"(?m)^%s\s+[^;]+;" % key,
-             "%s %s;" % (key, val))
-    edit("constant/transportProperties", r"(?m)^(\s+A\s+)[^;]+;", r"\g<1>0;")
-    edit("constant/transportProperties", r"transportModel\s+muI;",
-         "transportModel %s;" % model)
-    run("/usr/bin/python3 -m silofoam.silomesh .", case, log="log.silomesh")
-    run("blockMesh", case, log="log.blockMesh")
-    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
-    run("setFields", case, log="log.setFields")
+    case = silo_case("test_nonlocal_identity", name, cells=64,
+                     control={"endTime": 1, "writeInterval": 1,
+                              "writeFormat": "ascii", "writePrecision": 17},
+                     model=model, transport={"A": 0})
     _, out = run("granularInterFoam", case, log="log.granularInterFoam")
     return case, out
 

@@ -108,7 +108,13 @@ int main(int argc, char *argv[])
     if (!LTS)
     {
         #include "CourantNo.H"
-        #include "setInitialDeltaT.H"
+
+        // A restart keeps the time step it wrote (uniform/time): it then
+        // repeats the uninterrupted run exactly (tests/reliability)
+        if (!isFile(runTime.timePath()/"uniform"/"time"))
+        {
+            #include "setInitialDeltaT.H"
+        }
     }
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -1,0 +1,78 @@
+"""Restart and parallel runs of the coarse two-orifice silo lose nothing.
+
+Restart: the silo (N = 64) runs 0 -> 4 in one go, and 0 -> 2 then again
+from the written time 2 (startFrom latestTime) to 4.  Fields are written
+with 17 digits, which round-trips doubles, and the time step is restored
+from 2/uniform/time (the time-step sequence after t = 2 is the same).
+Measured: the fields at t = 2 are identical, the first alpha solve after
+the restart differs from the uninterrupted one at the 1e-4 level of its
+residual (a solver state that is not written; not yet identified), and
+the fields at t = 4 differ by 4.9e-6 relative, Q_hat over t = 1 ... 4 by
+2e-7.  Bounds: 1e-4 on the fields, 1e-6 on Q_hat.
+
+Parallel: decomposePar (simple, 2 x 1) and mpirun -np 2 granularInterFoam
+-parallel to t = 4 give Q_hat within 0.5 % of serial; reconstructPar
+rebuilds the fields and siloFlowRate reads the parallel postProcessing.
+MPI as root needs OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM), set by etc/bashrc.
+"""
+
+import os
+
+import numpy as np
+import pytest
+
+from foamcase import read_internal_scalar, read_internal_vector, run
+from silocase import silo_case
+from silofoam import flowrate
+
+OUTLETS = ["outletLeft", "outletRight"]
+ASCII = {"writeFormat": "ascii", "writePrecision": 17, "writeInterval": 2}
+
+
+def fields(case, t):
+    return {name: reader(os.path.join(case, t, name)) for name, reader in
+            (("U", read_internal_vector), ("p_rgh", read_internal_scalar),
+             ("alpha.grains", read_internal_scalar))}
+
+
+@pytest.fixture(scope="module")
+def serial():
+    case = silo_case("test_restart_parallel", "serial", cells=64,
+                     control=dict(ASCII, endTime=4))
+    run("granularInterFoam", case, log="log.granularInterFoam")
+    return case
+
+
+def test_restart_is_exact(serial):
+    case = silo_case("test_restart_parallel", "restart", cells=64,
+                     control=dict(ASCII, endTime=2))
+    run("granularInterFoam", case, log="log.granularInterFoam.1")
+    from silocase import edit
+    edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;", "endTime 4;")
+    run("granularInterFoam", case, log="log.granularInterFoam.2")
+    a, b = fields(serial, "4"), fields(case, "4")
+    worst = max(np.max(np.abs(a[k] - b[k])) / max(np.max(np.abs(a[k])),
+                                                  1e-300) for k in a)
+    qa = flowrate.analyse(serial, OUTLETS, t_skip=1.0)[0]["Q_hat"]
+    qb = flowrate.analyse(case, OUTLETS, t_skip=1.0)[0]["Q_hat"]
+    print("restart: max relative field difference %.3g; Q_hat %.6f vs "
+          "%.6f" % (worst, qa, qb))
+    assert worst <= 1e-4
+    assert abs(qa - qb) <= 1e-6 * qa
+
+
+def test_parallel_matches_serial(serial):
+    case = silo_case("test_restart_parallel", "parallel", cells=64,
+                     control=dict(ASCII, endTime=4))
+    run("decomposePar", case, log="log.decomposePar")
+    run("mpirun -np 2 granularInterFoam -parallel", case,
+        log="log.granularInterFoam")
+    run("reconstructPar -latestTime", case, log="log.reconstructPar")
+    assert os.path.isfile(os.path.join(case, "4", "alpha.grains"))
+    qs = flowrate.analyse(serial, OUTLETS, t_skip=1.0)[0]
+    qp = flowrate.analyse(case, OUTLETS, t_skip=1.0)[0]
+    diff = abs(qp["Q_hat"] - qs["Q_hat"]) / qs["Q_hat"]
+    print("parallel: Q_hat %.5f vs serial %.5f (%.2e relative)"
+          % (qp["Q_hat"], qs["Q_hat"], diff))
+    assert diff <= 0.005
+    assert qp["mass_balance_rel_error"] < 1e-6

@@ -1,0 +1,56 @@
+"""The silo tutorials as test cases: copy, edit, mesh, fill and run."""
+
+import os
+import re
+import shutil
+
+from conftest import ROOT, WORK
+from foamcase import run
+
+
+def edit(case, rel, pattern, repl):
+    """Replace the single match of pattern in case/rel."""
+    path = os.path.join(case, rel)
+    with open(path) as f:
+        s = f.read()
+    s2, n = re.subn(pattern, repl, s)
+    assert n == 1, (rel, pattern, n)
+    with open(path, "w") as f:
+        f.write(s2)
+
+
+def silo_case(group, name, tutorial="twoOrifice", cells=None, preset=None,
+              control=None, friction=None, model=None, transport=None):
+    """A fresh copy of a silo tutorial under tests/_work/group/name, meshed
+    and filled (not run).
+
+    cells or preset: the resolution; control: controlDict entries to set;
+    friction: HeleShaw F; model: grain transportModel; transport:
+    {coefficient: value} set in the coefficient dictionaries."""
+    case = os.path.join(WORK, group, name)
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", tutorial), case)
+    if cells is not None:
+        edit(case, "system/siloDict", r"(?m)^preset\s+\w+;",
+             "cellsAcross %d;" % cells)
+    elif preset is not None:
+        edit(case, "system/siloDict", r"(?m)^preset\s+\w+;",
+             "preset %s;" % preset)
+    for key, val in (control or {}).items():
+        edit(case, "system/controlDict", r"(?m)^%s\s+[^;]+;" % key,
+             "%s %s;" % (key, val))
+    if friction:
+        edit(case, "constant/granularProperties",
+             r"(?ms)^(wallFriction\s*\{\s*)type\s+none;",
+             r"\g<1>type HeleShaw; F %r;" % friction)
+    if model is not None:
+        edit(case, "constant/transportProperties", r"transportModel\s+muI;",
+             "transportModel %s;" % model)
+    for key, val in (transport or {}).items():
+        edit(case, "constant/transportProperties",
+             r"(?m)^(\s+%s\s+)[^;]+;" % key, r"\g<1>%s;" % val)
+    run("/usr/bin/python3 -m silofoam.silomesh .", case, log="log.silomesh")
+    run("blockMesh", case, log="log.blockMesh")
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    run("setFields", case, log="log.setFields")
+    return case
