@@ -5,8 +5,9 @@ str -> as is (so "uniform 0" or "(0 -1 0)" pass through), numbers -> repr.
 """
 
 import os
-import re
 import subprocess
+
+from silofoam.foamfield import read_internal_scalar, read_internal_vector  # noqa: F401
 
 HEADER = """FoamFile
 {
@@ -64,36 +65,6 @@ def run(cmd, cwd, log=None, check=True, timeout=1800):
         raise RuntimeError("%s failed (exit %d) in %s:\n%s"
                            % (cmd, proc.returncode, cwd, proc.stdout[-3000:]))
     return proc.returncode, proc.stdout
-
-
-def read_internal_scalar(path):
-    """Internal field values of an ascii volScalarField (uniform or list)."""
-    return _read_internal(path, vector=False)
-
-
-def read_internal_vector(path):
-    return _read_internal(path, vector=True)
-
-
-def _read_internal(path, vector):
-    import numpy as np
-    text = open(path).read()
-    i = text.index("internalField")
-    rest = text[i + len("internalField"):].lstrip()
-    if rest.startswith("uniform"):
-        val = rest[len("uniform"):].split(";")[0].strip()
-        if vector:
-            return np.array([[float(x) for x in val.strip("()").split()]])
-        return np.array([float(val)])
-    # nonuniform List<...> N ( ... )
-    j = rest.index("(")
-    end = rest.index(";", j)
-    k = rest.rfind(")", j, end)         # the list's closing bracket
-    body = rest[j + 1:k]
-    if vector:
-        return np.array([[float(x) for x in r.split()]
-                         for r in re.findall(r"\(([^()]*)\)", body)])
-    return np.array([float(x) for x in body.split()])
 
 
 def block_box(nx, ny, nz, lx, ly, lz, patches):

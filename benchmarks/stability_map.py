@@ -1,0 +1,195 @@
+"""Stability map of granularInterFoam at the extremes (docs/stability.md).
+
+One axis at a time from the coarse two-orifice silo (N = 96, medium
+friction, etaMax 1800, t = 0 ... END): friction beyond high, Hele-Shaw F
+up to 2/15 per d (the paper's 2) and beyond, nonlocal A up to 2, phiG up to
+1, orifice width from 2 cells to 80 % of the silo, etaMax from 1e2 to 1e5,
+and time steps beyond the controller's limits.  Each run is classified:
+
+  steady flow      finished, Q_hat >= 1 % of the base case
+  arrested/jammed  finished, Q_hat < 1 % of the base case, fields bounded
+  diverged         stopped by the solution guard (non-zero exit); the
+                   step count after the first trouble is reported
+
+    /usr/bin/python3 benchmarks/stability_map.py [--jobs 2] [--only NAME,...]
+
+writes benchmarks/_work/stability/<name>/ and docs/stability-table.md.
+"""
+
+import argparse
+import concurrent.futures as cf
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "python"))
+
+from silofoam import flowrate  # noqa: E402
+
+WORK = os.path.join(ROOT, "benchmarks", "_work", "stability")
+
+# name: (axis, tutorial, end time, edits)
+#   edits: list of (file, regex, replacement)
+FRICTION = lambda ms, dm: [("constant/transportProperties",  # noqa: E731
+                            r"(?m)^(\s+mu_s\s+)[^;]+;", r"\g<1>%r;" % ms),
+                           ("constant/transportProperties",
+                            r"(?m)^(\s+dmu\s+)[^;]+;", r"\g<1>%r;" % dm)]
+WALL = lambda F: [("constant/granularProperties",  # noqa: E731
+                   r"(?ms)^(wallFriction\s*\{\s*)type\s+none;",
+                   r"\g<1>type HeleShaw; F %r;" % F)]
+NONLOCAL = lambda A: [("constant/transportProperties",  # noqa: E731
+                       r"transportModel\s+muI;",
+                       "transportModel nonlocalFluidity;"),
+                      ("constant/transportProperties",
+                       r"(?m)^(\s+A\s+)[^;]+;", r"\g<1>%r;" % A)]
+DILATANCY = lambda g: [("constant/granularProperties",  # noqa: E731
+                        r"(?ms)^(dilatancy\s*\{\s*)type\s+none;",
+                        r"\g<1>type linear; phiMax 0.6; phiMin 0.2; "
+                        "phiG %r; relaxation 5;" % g)]
+WIDTH = lambda w: [("system/siloDict",  # noqa: E731
+                    r"(?m)^(orificeWidth\s+)[^;]+;", r"\g<1>%r;" % w)]
+ETA = lambda e: [("constant/transportProperties",  # noqa: E731
+                  r"(?m)^(\s+etaMax\s+)[^;]+;", r"\g<1>%r;" % e)]
+CONTROL = lambda k, v: [("system/presetControls",  # noqa: E731
+                         r"(?m)^%s\s+[^;]+;" % k, "%s %s;" % (k, v))]
+
+CASES = {
+    "base": ("base", "twoOrifice", 8, []),
+    "friction_low": ("friction (mu_s, dmu)", "twoOrifice", 8,
+                     FRICTION(0.47, 0.38)),
+    "friction_high": ("friction (mu_s, dmu)", "twoOrifice", 8,
+                      FRICTION(0.77, 0.58)),
+    "friction_extreme": ("friction (mu_s, dmu)", "twoOrifice", 8,
+                         FRICTION(1.0, 0.7)),
+    "F_paper0.5": ("wall friction F [1/d]", "twoOrifice", 8, WALL(1 / 30)),
+    "F_paper2": ("wall friction F [1/d]", "twoOrifice", 8, WALL(2 / 15)),
+    "F_1": ("wall friction F [1/d]", "twoOrifice", 8, WALL(1.0)),
+    "A_0.5": ("nonlocal A", "twoOrifice", 8, NONLOCAL(0.5)),
+    "A_2": ("nonlocal A", "twoOrifice", 8, NONLOCAL(2.0)),
+    "phiG_0.4": ("dilatancy phiG", "twoOrifice", 8, DILATANCY(0.4)),
+    "phiG_1": ("dilatancy phiG", "twoOrifice", 8, DILATANCY(1.0)),
+    "W_2cells": ("orifice width (single)", "singleOrifice", 8,
+                 WIDTH(3.125)),
+    "W_79pct": ("orifice width (single)", "singleOrifice", 4,
+                WIDTH(118.75)),
+    "etaMax_1e2": ("etaMax", "twoOrifice", 8, ETA(1e2)),
+    "etaMax_1e5": ("etaMax", "twoOrifice", 0.5, ETA(1e5)),
+    "viscousNo_100": ("time step", "twoOrifice", 8,
+                      CONTROL("maxViscousNo", 100)),
+    "maxCo_5": ("time step", "twoOrifice", 8,
+                CONTROL("maxCo", 5) + CONTROL("maxAlphaCo", 5)),
+    "all_three": ("combination", "twoOrifice", 8,
+                  WALL(1 / 30) + DILATANCY(0.2) + NONLOCAL(0.5)),
+}
+
+
+def edit(case, rel, pattern, repl):
+    path = os.path.join(case, rel)
+    with open(path) as f:
+        s = f.read()
+    s2, n = re.subn(pattern, repl, s)
+    if n != 1:
+        raise RuntimeError("%s: %r matched %d times" % (path, pattern, n))
+    with open(path, "w") as f:
+        f.write(s2)
+
+
+def run_case(name):
+    axis, tutorial, end, edits = CASES[name]
+    case = os.path.join(WORK, name)
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", tutorial), case)
+    edit(case, "system/siloDict", r"(?m)^preset\s+\w+;", "preset coarse;")
+    edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;",
+         "endTime %r;" % end)
+    sh = ". %s/etc/bashrc; cd %s; " % (ROOT, case)
+    for rel, pat, rep in edits:         # geometry first: silomesh reads it
+        if rel == "system/siloDict":
+            edit(case, rel, pat, rep)
+    subprocess.run(sh + "/usr/bin/python3 -m silofoam.silomesh . > "
+                   "log.silomesh 2>&1", shell=True, executable="/bin/bash",
+                   check=True)
+    for rel, pat, rep in edits:
+        if rel != "system/siloDict":
+            edit(case, rel, pat, rep)
+    subprocess.run(sh + "blockMesh > log.blockMesh 2>&1 && rm -rf 0 && "
+                   "cp -r 0.orig 0 && setFields > log.setFields 2>&1",
+                   shell=True, executable="/bin/bash", check=True)
+    t0 = time.time()
+    proc = subprocess.run(sh + "granularInterFoam > log.granularInterFoam "
+                          "2>&1", shell=True, executable="/bin/bash")
+    wall = time.time() - t0
+    log = open(os.path.join(case, "log.granularInterFoam")).read()
+    steps = len(re.findall(r"(?m)^Time = ", log))
+    row = {"name": name, "axis": axis, "end": end, "exit": proc.returncode,
+           "steps": steps, "wall_s": round(wall, 1)}
+    m = re.search(r"Numerical trouble at time (\S+) \(time index (\d+)\):"
+                  r"\n\s*(.*)", log)
+    if proc.returncode:
+        row["class"] = "diverged" if m else "failed"
+        row["message"] = m.group(3).strip() if m else log[-300:]
+        return row
+    outlets = (["outletLeft", "outletRight"] if tutorial == "twoOrifice"
+               else ["outlet"])
+    res, _ = flowrate.analyse(case, outlets, t_skip=min(2.0, end / 2))
+    row.update(Q_hat=round(res["Q_hat"], 3), steady=res["steady"],
+               mass_balance=res["mass_balance_rel_error"])
+    return row
+
+
+def classify(rows):
+    base = next((r for r in rows if r["name"] == "base"), None)
+    q0 = base.get("Q_hat") if base else None
+    for r in rows:
+        if "class" in r:
+            continue
+        if q0 and r["Q_hat"] < 0.01 * q0:
+            r["class"] = "arrested/jammed"
+        else:
+            r["class"] = "steady flow" if r["steady"] else "flow (unsteady)"
+    return rows
+
+
+def write_table(rows, path):
+    with open(path, "w") as f:
+        f.write("| case | axis | t_end | class | Q̂ (t ≥ 2) | steps | "
+                "wall s | note |\n|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            f.write("| %s | %s | %g | %s | %s | %d | %.0f | %s |\n"
+                    % (r["name"], r["axis"], r["end"], r["class"],
+                       "%.3f" % r["Q_hat"] if "Q_hat" in r else "—",
+                       r["steps"], r["wall_s"],
+                       r.get("message", "mass balance %.1e"
+                             % r.get("mass_balance", float("nan")))))
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--only", default=None)
+    a = ap.parse_args(argv)
+    names = a.only.split(",") if a.only else list(CASES)
+    os.makedirs(WORK, exist_ok=True)
+    rows = []
+    with cf.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        for r in pool.map(run_case, names):
+            print(json.dumps(r), flush=True)
+            rows.append(r)
+    old = os.path.join(WORK, "rows.json")
+    if a.only and os.path.exists(old):
+        keep = [r for r in json.load(open(old)) if r["name"] not in names]
+        rows = keep + rows
+    rows.sort(key=lambda r: list(CASES).index(r["name"]))
+    rows = classify(rows)
+    json.dump(rows, open(old, "w"), indent=1)
+    write_table(rows, os.path.join(ROOT, "docs", "stability-table.md"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
