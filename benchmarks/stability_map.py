@@ -60,18 +60,13 @@ CONTROL = lambda k, v: [("system/presetControls",  # noqa: E731
 
 CASES = {
     "base": ("base", "twoOrifice", 8, []),
-    "friction_low": ("friction (mu_s, dmu)", "twoOrifice", 8,
-                     FRICTION(0.47, 0.38)),
-    "friction_high": ("friction (mu_s, dmu)", "twoOrifice", 8,
-                      FRICTION(0.77, 0.58)),
+    # (friction_low/high, F_paper0.5, A_0.5 and phiG_0.4 are the dip
+    # sweeps' standard runs; the map keeps the extremes)
     "friction_extreme": ("friction (mu_s, dmu)", "twoOrifice", 8,
                          FRICTION(1.0, 0.7)),
-    "F_paper0.5": ("wall friction F [1/d]", "twoOrifice", 8, WALL(1 / 30)),
     "F_paper2": ("wall friction F [1/d]", "twoOrifice", 8, WALL(2 / 15)),
     "F_1": ("wall friction F [1/d]", "twoOrifice", 8, WALL(1.0)),
-    "A_0.5": ("nonlocal A", "twoOrifice", 8, NONLOCAL(0.5)),
     "A_2": ("nonlocal A", "twoOrifice", 8, NONLOCAL(2.0)),
-    "phiG_0.4": ("dilatancy phiG", "twoOrifice", 8, DILATANCY(0.4)),
     "phiG_1": ("dilatancy phiG", "twoOrifice", 8, DILATANCY(1.0)),
     "W_2cells": ("orifice width (single)", "singleOrifice", 8,
                  WIDTH(3.125)),
@@ -146,7 +141,7 @@ def classify(rows):
     base = next((r for r in rows if r["name"] == "base"), None)
     q0 = base.get("Q_hat") if base else None
     for r in rows:
-        if "class" in r:
+        if r.get("class") in ("diverged", "failed"):
             continue
         if q0 and r["Q_hat"] < 0.01 * q0:
             r["class"] = "arrested/jammed"
@@ -175,19 +170,22 @@ def main(argv=None):
     a = ap.parse_args(argv)
     names = a.only.split(",") if a.only else list(CASES)
     os.makedirs(WORK, exist_ok=True)
-    rows = []
+    store = os.path.join(WORK, "rows.json")
+    done = {r["name"]: r for r in json.load(open(store))} \
+        if os.path.exists(store) else {}
+
+    def finish():
+        rows = sorted(done.values(), key=lambda r: list(CASES).index(
+            r["name"]))
+        rows = classify([dict(r) for r in rows])
+        json.dump(list(done.values()), open(store, "w"), indent=1)
+        write_table(rows, os.path.join(ROOT, "docs", "stability-table.md"))
+
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         for r in pool.map(run_case, names):
             print(json.dumps(r), flush=True)
-            rows.append(r)
-    old = os.path.join(WORK, "rows.json")
-    if a.only and os.path.exists(old):
-        keep = [r for r in json.load(open(old)) if r["name"] not in names]
-        rows = keep + rows
-    rows.sort(key=lambda r: list(CASES).index(r["name"]))
-    rows = classify(rows)
-    json.dump(rows, open(old, "w"), indent=1)
-    write_table(rows, os.path.join(ROOT, "docs", "stability-table.md"))
+            done[r["name"]] = r
+            finish()          # the table is kept up to date as cases finish
     return 0
 
 
