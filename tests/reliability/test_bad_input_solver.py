@@ -85,3 +85,45 @@ def test_missing_granular_properties(case_dir):
     os.remove(os.path.join(case_dir, "constant", "granularProperties"))
     rc, out = run("granularInterFoam", case_dir, check=False)
     assert rc != 0 and "granularProperties" in out
+
+
+def _run_refused(case_dir, expect):
+    before = {d: sorted(os.listdir(os.path.join(case_dir, d)))
+              for d in os.listdir(case_dir)
+              if os.path.isdir(os.path.join(case_dir, d))}
+    rc, out = run("granularInterFoam", case_dir, check=False)
+    assert rc != 0, out[-1500:]
+    for text in expect:
+        assert text in out, "message lacks %r:\n%s" % (text, out[-1500:])
+    after = {d: sorted(os.listdir(os.path.join(case_dir, d)))
+             for d in os.listdir(case_dir)
+             if os.path.isdir(os.path.join(case_dir, d))}
+    assert after == before            # nothing written, nothing removed
+
+
+@pytest.mark.parametrize("key", ["maxViscosNo", "maxco", "maxDeltaTT",
+                                 "adjustTimestep"])
+def test_misspelled_time_control(case_dir, key):
+    make_column(case_dir)
+    path = os.path.join(case_dir, "system", "controlDict")
+    with open(path, "a") as f:
+        f.write("%s 5;\n" % key)
+    _run_refused(case_dir, [key, "misspelled"])
+
+
+def test_missing_field_file(case_dir):
+    make_column(case_dir)
+    os.remove(os.path.join(case_dir, "0", "U"))
+    _run_refused(case_dir, ["U"])
+
+
+def test_missing_patch_entry(case_dir):
+    make_column(case_dir)
+    path = os.path.join(case_dir, "0", "p_rgh")
+    with open(path) as f:
+        s = f.read()
+    s2 = s.replace("atmosphere", "atmosphera", 1)
+    assert s2 != s
+    with open(path, "w") as f:
+        f.write(s2)
+    _run_refused(case_dir, ["atmosphere", "p_rgh"])

@@ -89,6 +89,8 @@ int main(int argc, char *argv[])
 
     const solutionGuard guard(mesh, g, maxCo);
 
+    #include "checkTimeControls.H"
+
     // The viscous-number limit is optional: say which way it is set, so a
     // misspelled maxViscousNo does not go unnoticed
     if (runTime.controlDict().found("maxViscousNo"))
