@@ -6,7 +6,9 @@ up to 2/15 per d (the paper's 2) and beyond, nonlocal A up to 2, phiG up to
 1, orifice width from 2 cells to 80 % of the silo, etaMax from 1e2 to 1e5,
 and time steps beyond the controller's limits.  Each run is classified:
 
-  steady flow      finished, Q_hat >= 1 % of the base case
+  steady flow      finished, Q_hat >= 15 % of the base case
+  creeping         finished, 1 % <= Q_hat < 15 % of the base case (the
+                   capped-viscosity branch), fields bounded
   arrested/jammed  finished, Q_hat < 1 % of the base case, fields bounded
   diverged         stopped by the solution guard (non-zero exit); the
                    step count after the first trouble is reported
@@ -145,6 +147,8 @@ def classify(rows):
             continue
         if q0 and r["Q_hat"] < 0.01 * q0:
             r["class"] = "arrested/jammed"
+        elif q0 and r["Q_hat"] < 0.15 * q0:
+            r["class"] = "creeping (bounded, Q < 15 % of base)"
         else:
             r["class"] = "steady flow" if r["steady"] else "flow (unsteady)"
     return rows
@@ -167,6 +171,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--only", default=None)
+    ap.add_argument("--table", action="store_true",
+                    help="only rewrite the table from the stored rows")
     a = ap.parse_args(argv)
     names = a.only.split(",") if a.only else list(CASES)
     os.makedirs(WORK, exist_ok=True)
@@ -181,6 +187,9 @@ def main(argv=None):
         json.dump(list(done.values()), open(store, "w"), indent=1)
         write_table(rows, os.path.join(ROOT, "docs", "stability-table.md"))
 
+    if a.table:
+        finish()
+        return 0
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         for r in pool.map(run_case, names):
             print(json.dumps(r), flush=True)
