@@ -134,7 +134,8 @@ if (p_rgh.needReference())
     p_rgh = p - rho*gh;
 }
 
-// Dilatancy of the grains, from the real pressure (granularProperties/dilatancy; none if absent)
+// Dilatancy of the grains, from the real pressure (granularProperties/
+// dilatancy; none if absent)
 autoPtr<dilatancyModel> dilatancy
 (
     dilatancyModel::New(granularProps, mixture.nuModel1(), alpha1, U, p)

@@ -30,9 +30,13 @@ Description
       S; the lagged loop gains phiG d/(phi sqrt(p/rho) dt) per step and
       diverged within 8 steps on the Bagnold chute (measured).  With tau in
       inertial times the gain is phiG/(relaxation phi), independent of p and
-      dt; relaxation >= phiG/phiMin keeps it below one.  A uniform steady
-      flow reaches phi = phi_eq exactly; relaxation -> 0 is the paper's
-      instantaneous law.
+      dt.  Measured on the chute (phiG = 0.2): relaxation 1 still let the
+      pressure oscillate, 5 is stable (the tutorials' value).  A uniform
+      steady flow reaches phi = phi_eq exactly; relaxation -> 0 is the
+      paper's instantaneous law.
+    - I and tau use the confining pressure p+ relaxed over tau
+      (confiningPressure.<phase>, written and read back on restart): with
+      p itself the source, which sets p, fed back within a step.
     - The source acts in bulk cells only: the cell and its face neighbours
       all hold alpha >= 0.5 phiMin/phiMax.  Cells at the free surface
       (partly filled, p -> 0) stay incompressible, so the VOF interface is
