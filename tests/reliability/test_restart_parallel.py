@@ -76,3 +76,39 @@ def test_parallel_matches_serial(serial):
           % (qp["Q_hat"], qs["Q_hat"], diff))
     assert diff <= 0.005
     assert qp["mass_balance_rel_error"] < 1e-6
+
+
+DILATANCY = (r"(?ms)^(dilatancy\s*\{\s*)type\s+none;",
+             r"\g<1>type linear; phiMax 0.6; phiMin 0.2; phiG 0.2; "
+             r"relaxation 5;")
+
+
+@pytest.mark.parametrize("extension", ["nonlocal", "dilatancy"])
+def test_restart_with_extension(extension):
+    """A restart of the extended silo (N = 64, restart at t = 1) runs and
+    stays with the uninterrupted run at t = 2.  Measured: 4.1e-4 (nonlocal)
+    and 2.2e-3 (dilatancy) relative, the base run's 5e-6 amplified by the
+    creeping coarse silo; deleting the confining-pressure file before the
+    restart gave the same 2.2e-3, so this bound (1e-2) checks that the
+    restart works, not that each written field is needed."""
+    from silocase import edit
+    kw = dict(cells=64, control=dict(ASCII, endTime=2, writeInterval=1))
+    if extension == "nonlocal":
+        kw["model"] = "nonlocalFluidity"
+    cases = []
+    for name, stops in (("once", [2]), ("restarted", [1, 2])):
+        case = silo_case("test_restart_parallel", "%s_%s" % (extension, name),
+                         **kw)
+        if extension == "dilatancy":
+            edit(case, "constant/granularProperties", *DILATANCY)
+        for i, end in enumerate(stops):
+            edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;",
+                 "endTime %d;" % end)
+            run("granularInterFoam", case, log="log.granularInterFoam.%d" % i)
+        cases.append(case)
+    a, b = fields(cases[0], "2"), fields(cases[1], "2")
+    worst = max(np.max(np.abs(a[k] - b[k])) / max(np.max(np.abs(a[k])),
+                                                  1e-300) for k in a)
+    print("restart with %s: max relative field difference %.3g"
+          % (extension, worst))
+    assert worst <= 1e-2

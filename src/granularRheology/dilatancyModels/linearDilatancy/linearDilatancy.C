@@ -153,9 +153,11 @@ Foam::dilatancyModels::linearDilatancy::linearDilatancy
         << (active() ? "" : "; phiG = 0: incompressible, no term added")
         << nl;
 
+    // The law from the start (or restart) state, without a relaxation
+    // step, so that a restart repeats the uninterrupted run
     if (active())
     {
-        correct();
+        update(false);
     }
 }
 
@@ -163,6 +165,12 @@ Foam::dilatancyModels::linearDilatancy::linearDilatancy
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
 
 void Foam::dilatancyModels::linearDilatancy::correct()
+{
+    update(true);
+}
+
+
+void Foam::dilatancyModels::linearDilatancy::update(const bool relax)
 {
     // The law sees the pressure relaxed over tau: p_conf += dt/(tau + dt)
     // (p+ - p_conf).  With p itself the volume source, which sets p, fed
@@ -172,6 +180,7 @@ void Foam::dilatancyModels::linearDilatancy::correct()
     const scalar rho = rheology_.rho();
     const scalar tauLength = relaxation_*rheology_.d();
     const dimensionedScalar pZero(p_.dimensions(), Zero);
+    if (relax)
     {
         const volScalarField pPlus(max(p_, pZero));
         const volScalarField rate

@@ -128,6 +128,9 @@ class linearDilatancy
         //- Mark the bulk cells (bulk_)
         void markBulk();
 
+        //- phi_eq, 1/tau and the bulk cells; relax p_conf first if relax
+        void update(const bool relax);
+
 
 public:
 

@@ -207,17 +207,7 @@ void Foam::viscosityModels::nonlocalFluidity::calcNu()
             << "): clipped g < 0 in " << nClipped << " cells" << endl;
     }
 
-    // eta* = p+/g, capped at etaMax as in mu(I)
-    const dimensionedScalar pZero(p.dimensions(), Zero);
-    const dimensionedScalar etaMax
-    (
-        "etaMax", dimDynamicViscosity, rheology_.etaMax()
-    );
-    const dimensionedScalar gSmall("gSmall", g_.dimensions(), VSMALL);
-    const volScalarField pPlus(max(p, pZero));
-
-    nu_ = pPlus/max(g_, pPlus/etaMax + gSmall)/rho;
-    nu_.correctBoundaryConditions();
+    nuFromFluidity(p);
 
     if (writeFields_ && U_.time().writeTime())
     {
@@ -229,10 +219,30 @@ void Foam::viscosityModels::nonlocalFluidity::calcNu()
                 U_.time().timeName(),
                 U_.mesh()
             ),
-            g_/max(gLoc_, gSmall)
+            g_/max(gLoc_, dimensionedScalar("gSmall", g_.dimensions(), VSMALL))
         );
         ratio.write();
     }
+}
+
+
+void Foam::viscosityModels::nonlocalFluidity::nuFromFluidity
+(
+    const volScalarField& p
+)
+{
+    // eta* = p+/g, capped at etaMax as in mu(I)
+    const dimensionedScalar rho("rho", dimDensity, rheology_.rho());
+    const dimensionedScalar pZero(p.dimensions(), Zero);
+    const dimensionedScalar etaMax
+    (
+        "etaMax", dimDynamicViscosity, rheology_.etaMax()
+    );
+    const dimensionedScalar gSmall("gSmall", g_.dimensions(), VSMALL);
+    const volScalarField pPlus(max(p, pZero));
+
+    nu_ = pPlus/max(g_, pPlus/etaMax + gSmall)/rho;
+    nu_.correctBoundaryConditions();
 }
 
 
@@ -318,7 +328,17 @@ Foam::viscosityModels::nonlocalFluidity::nonlocalFluidity
             << " from its field file" << nl;
     }
     readNonlocal(coeffs(viscosityProperties));
-    calcNu();
+
+    // A restart takes the written g as it is (no solve), so that its first
+    // step starts the g solve from the same state as the uninterrupted run
+    if (A_ > 0 && g_.headerOk())
+    {
+        nuFromFluidity(pressure());
+    }
+    else
+    {
+        calcNu();
+    }
 }
 
 

@@ -137,6 +137,9 @@ class nonlocalFluidity
         //- Update gLoc_, xi_, g_ and nu_
         void calcNu();
 
+        //- nu_ = p+/g/rho, capped at etaMax, from the current g
+        void nuFromFluidity(const volScalarField& p);
+
 
 public:
 
