@@ -89,34 +89,28 @@ def make_case(case, tutorial, key, value, args):
         _edit(tp, "A", repr(args.nonlocal_A))
     if args.xi_max is not None:
         _edit(tp, "xiMax", repr(args.xi_max))
+    gp = os.path.join(case, "constant", "granularProperties")
     if args.phi_g is not None:
-        gp = os.path.join(case, "constant", "granularProperties")
-        with open(gp) as f:
-            s = f.read()
-        block = ("dilatancy\n{\n    type            linear;\n"
-                 "    phiMax          0.6;\n    phiMin          0.2;\n"
-                 "    phiG            %r;\n    relaxation      5;\n}"
-                 % args.phi_g if args.phi_g > 0 else
-                 "dilatancy\n{\n    type            none;\n}")
-        s2, n = re.subn(r"(?ms)^dilatancy\s*\{.*?^\}", block, s)
-        if n != 1:
-            raise RuntimeError("%s: no dilatancy block" % gp)
-        with open(gp, "w") as f:
-            f.write(s2)
+        _set_block(gp, "dilatancy",
+                   "type linear; phiMax 0.6; phiMin 0.2; phiG %r; "
+                   "relaxation 5;" % args.phi_g if args.phi_g > 0
+                   else "type none;")
     if args.wall_friction is not None:
-        gp = os.path.join(case, "constant", "granularProperties")
-        with open(gp) as f:
-            s = f.read()
-        block = ("wallFriction\n{\n    type            HeleShaw;\n"
-                 "    F               %r;\n}" % args.wall_friction
-                 if args.wall_friction > 0 else
-                 "wallFriction\n{\n    type            none;\n}")
-        s2, n = re.subn(r"(?ms)^wallFriction\s*\{.*?^\}", block, s)
-        if n != 1:
-            raise RuntimeError("%s: no wallFriction block" % gp)
-        with open(gp, "w") as f:
-            f.write(s2)
+        _set_block(gp, "wallFriction",
+                   "type HeleShaw; F %r;" % args.wall_friction
+                   if args.wall_friction > 0 else "type none;")
 
+
+def _set_block(path, name, body):
+    """Replace the sub-dictionary 'name' of a dictionary file by body."""
+    with open(path) as f:
+        s = f.read()
+    s2, n = re.subn(r"(?ms)^%s\s*\{.*?^\}" % name,
+                    "%s\n{\n    %s\n}" % (name, body), s)
+    if n != 1:
+        raise RuntimeError("%s: no %s block" % (path, name))
+    with open(path, "w") as f:
+        f.write(s2)
 
 def case_script(case, np_):
     run = "granularInterFoam > log.granularInterFoam 2>&1"

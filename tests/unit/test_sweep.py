@@ -30,3 +30,22 @@ def test_emit_slurm_sets_up_cases(tmp_path):
     tp = read(os.path.join(case, "constant", "transportProperties"))
     assert tp["grains"]["muICoeffs"]["mu_s"] == 0.77
     assert tp["grains"]["muICoeffs"]["dmu"] == 0.58
+
+
+def test_extension_flags_set_up_cases(tmp_path):
+    top = str(tmp_path / "dip")
+    assert sweep.main(["dip", "--values", "18.75", "--dir", top,
+                       "--wall-friction", "0.5", "--phi-g", "0.2",
+                       "--nonlocal-A", "0.5", "--xi-max", "20",
+                       "--preset", "coarse", "--emit-slurm"]) == 0
+    case = os.path.join(top, "separation_18.75")
+    gp = read(os.path.join(case, "constant", "granularProperties"))
+    assert gp["wallFriction"] == {"type": "HeleShaw", "F": 0.5}
+    assert gp["dilatancy"]["type"] == "linear"
+    assert gp["dilatancy"]["phiG"] == 0.2
+    tp = read(os.path.join(case, "constant", "transportProperties"))
+    assert tp["grains"]["transportModel"] == "nonlocalFluidity"
+    assert tp["grains"]["nonlocalFluidityCoeffs"]["A"] == 0.5
+    assert tp["grains"]["nonlocalFluidityCoeffs"]["xiMax"] == 20
+    assert read(os.path.join(case, "system", "siloDict"))["preset"] == \
+        "coarse"
