@@ -159,4 +159,20 @@ void Foam::granularEntryChecks::checkKeywords
 }
 
 
+Foam::dictionary Foam::granularEntryChecks::modelDict
+(
+    const dictionary& parent,
+    const word& key
+)
+{
+    dictionary dict(parent.subOrEmptyDict(key));
+    if (!parent.found(key))
+    {
+        dict.add("type", word("none"));
+    }
+    dict.name() = parent.name() + '/' + key;
+    return dict;
+}
+
+
 // ************************************************************************* //

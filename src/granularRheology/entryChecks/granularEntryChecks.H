@@ -108,6 +108,10 @@ bool readSwitch(const dictionary& dict, const word& key);
 //- FatalIOError if dict holds a keyword that is not in allowed
 void checkKeywords(const dictionary& dict, const wordList& allowed);
 
+//- The optional model sub-dictionary key of parent, named parent/key;
+//  an absent one is { type none; }
+dictionary modelDict(const dictionary& parent, const word& key);
+
 
 } // End namespace granularEntryChecks
 } // End namespace Foam

@@ -118,6 +118,27 @@ Foam::muIRheology::shearRate(const volVectorField& U)
 }
 
 
+const Foam::volScalarField& Foam::muIRheology::confiningPressure
+(
+    const volVectorField& U,
+    const word& modelType,
+    const word& phaseName
+)
+{
+    const volScalarField* pPtr = U.db().findObject<volScalarField>("p");
+
+    if (!pPtr)
+    {
+        FatalErrorInFunction
+            << "viscosity model " << modelType << " for phase " << phaseName
+            << " needs the pressure field 'p', which is not registered."
+            << nl << "    Use granularInterFoam (it creates p before the"
+            << " mixture)." << exit(FatalError);
+    }
+    return *pPtr;
+}
+
+
 Foam::tmp<Foam::volScalarField>
 Foam::muIRheology::deviatoricShearRate(const volVectorField& U)
 {

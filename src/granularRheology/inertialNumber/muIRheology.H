@@ -133,6 +133,15 @@ public:
             //- |gammaDot| = sqrt(2 D:D)
             static tmp<volScalarField> shearRate(const volVectorField& U);
 
+            //- The registered total pressure 'p' of U's registry; a
+            //  FatalError naming the model and phase if there is none
+            static const volScalarField& confiningPressure
+            (
+                const volVectorField& U,
+                const word& modelType,
+                const word& phaseName
+            );
+
             //- Shear rate of the deviatoric strain rate, sqrt(2 D':D'),
             //  D' = D - (tr(D)/n) P, P the identity on the n solved
             //  directions of the mesh (the volumetric rate of a dilating

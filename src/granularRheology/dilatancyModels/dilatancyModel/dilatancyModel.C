@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "dilatancyModel.H"
+#include "granularEntryChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -43,13 +44,10 @@ Foam::autoPtr<Foam::dilatancyModel> Foam::dilatancyModel::New
     const volScalarField& p
 )
 {
-    const word key("dilatancy");
-    dictionary dict(granularDict.subOrEmptyDict(key));
-    if (!granularDict.found(key))
-    {
-        dict.add("type", word("none"));
-    }
-    dict.name() = granularDict.name() + '/' + key;
+    const dictionary dict
+    (
+        granularEntryChecks::modelDict(granularDict, "dilatancy")
+    );
 
     const word modelType(dict.get<word>("type"));
 

@@ -40,18 +40,10 @@ const Foam::dictionary& Foam::viscosityModels::muI::coeffs
 
 void Foam::viscosityModels::muI::calcNu()
 {
-    const volScalarField* pPtr = U_.db().findObject<volScalarField>("p");
-
-    if (!pPtr)
-    {
-        FatalErrorInFunction
-            << "viscosity model " << typeName << " for phase "
-            << viscosityProperties_.dictName()
-            << " needs the pressure field 'p', which is not registered."
-            << nl << "    Use granularInterFoam (it creates p before the"
-            << " mixture)." << exit(FatalError);
-    }
-    const volScalarField& p = *pPtr;
+    const volScalarField& p = muIRheology::confiningPressure
+    (
+        U_, typeName, viscosityProperties_.dictName()
+    );
 
     const volScalarField gammaDot(muIRheology::shearRate(U_));
 

@@ -103,18 +103,10 @@ Foam::wordList Foam::viscosityModels::nonlocalFluidity::fluidityPatchTypes
 const Foam::volScalarField&
 Foam::viscosityModels::nonlocalFluidity::pressure() const
 {
-    const volScalarField* pPtr = U_.db().findObject<volScalarField>("p");
-
-    if (!pPtr)
-    {
-        FatalErrorInFunction
-            << "viscosity model " << typeName << " for phase "
-            << viscosityProperties_.dictName()
-            << " needs the pressure field 'p', which is not registered."
-            << nl << "    Use granularInterFoam (it creates p before the"
-            << " mixture)." << exit(FatalError);
-    }
-    return *pPtr;
+    return muIRheology::confiningPressure
+    (
+        U_, typeName, viscosityProperties_.dictName()
+    );
 }
 
 

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "wallFrictionModel.H"
+#include "granularEntryChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -37,13 +38,10 @@ Foam::autoPtr<Foam::wallFrictionModel> Foam::wallFrictionModel::New
     const volScalarField& p
 )
 {
-    const word key("wallFriction");
-    dictionary dict(granularDict.subOrEmptyDict(key));
-    if (!granularDict.found(key))
-    {
-        dict.add("type", word("none"));
-    }
-    dict.name() = granularDict.name() + '/' + key;
+    const dictionary dict
+    (
+        granularEntryChecks::modelDict(granularDict, "wallFriction")
+    );
 
     const word modelType(dict.get<word>("type"));
 
