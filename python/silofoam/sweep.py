@@ -9,6 +9,13 @@ number of cores, each case serial unless -np is given), with a progress
 line. A case with flowRate.json is finished and is not run again (resume).
 --emit-slurm writes a Slurm job-array script instead of running.
 
+--flowing-start T: bistable settings (nonlocal fluidity, high friction,
+strong wall friction) stay on a creeping branch when started from rest.
+Each case then runs to t = T with the tutorial's own settings (local
+mu(I), medium friction, no extensions), which flow, and continues from
+that flowing state with the swept settings to --end-time; the flow rate
+is fitted over t >= T + 4.
+
 Results: <sweep>/results.csv and results.png; for beverloo also the fit
 Q_hat = C (W/d - k)^1.5 with standard errors (scipy curve_fit).
 """
@@ -65,8 +72,17 @@ def _replace_line(path, key, line):
         f.write(s2)
 
 
+MODEL_FILES = ("transportProperties", "granularProperties")
+
+
 def make_case(case, tutorial, key, value, args):
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", tutorial), case)
+    if args.flowing_start is not None:
+        # the tutorial's model files drive the flowing start (to t = T)
+        start = os.path.join(case, "constant", "flowingStart")
+        os.makedirs(start)
+        for name in MODEL_FILES:
+            shutil.copy(os.path.join(case, "constant", name), start)
     _edit(os.path.join(case, "system", "siloDict"), key, repr(value))
     silo = os.path.join(case, "system", "siloDict")
     if args.cells is not None:
@@ -99,6 +115,12 @@ def make_case(case, tutorial, key, value, args):
         _set_block(gp, "wallFriction",
                    "type HeleShaw; F %r;" % args.wall_friction
                    if args.wall_friction > 0 else "type none;")
+    if args.flowing_start is not None:
+        # the swept model files, switched on at t = T by case_script
+        swept = os.path.join(case, "constant", "swept")
+        os.makedirs(swept)
+        for name in MODEL_FILES:
+            shutil.copy(os.path.join(case, "constant", name), swept)
 
 
 def _set_block(path, name, body):
@@ -112,8 +134,9 @@ def _set_block(path, name, body):
     with open(path, "w") as f:
         f.write(s2)
 
-def case_script(case, np_):
+def case_script(case, np_, flowing_start=None, end_time=None):
     run = "granularInterFoam > log.granularInterFoam 2>&1"
+    skip = case_skip
     if np_ > 1:
         _edit(os.path.join(case, "system", "decomposeParDict"),
               "numberOfSubdomains", str(np_))
@@ -122,20 +145,30 @@ def case_script(case, np_):
         run = ("decomposePar > log.decomposePar 2>&1 && mpirun -np %d "
                "granularInterFoam -parallel > log.granularInterFoam 2>&1"
                % np_)
+    if flowing_start is not None:
+        skip = flowing_start + 4.0
+        set_end = "sed -i 's/^endTime .*/endTime %r;/' system/controlDict; "
+        run = ("cp constant/flowingStart/* constant; "
+               + set_end % flowing_start
+               + run.replace("log.granularInterFoam",
+                             "log.granularInterFoam.start")
+               + "; cp constant/swept/* constant; "
+               + set_end % end_time + run)
     return ("set -e; . %s/etc/bashrc; cd %s; "
             "/usr/bin/python3 -m silofoam.silomesh . > log.silomesh 2>&1; "
             "blockMesh > log.blockMesh 2>&1; rm -rf 0; cp -r 0.orig 0; "
             "setFields > log.setFields 2>&1; %s; "
             "siloFlowRate . --skip %r > log.siloFlowRate 2>&1"
-            % (ROOT, case, run, case_skip))
+            % (ROOT, case, run, skip))
 
 
 case_skip = 8.0
 
 
-def run_case(case, np_):
+def run_case(case, np_, flowing_start=None, end_time=None):
     t0 = time.time()
-    proc = subprocess.run(case_script(case, np_), shell=True,
+    proc = subprocess.run(case_script(case, np_, flowing_start, end_time),
+                          shell=True,
                           executable="/bin/bash")
     return proc.returncode, time.time() - t0
 
@@ -173,6 +206,9 @@ def main(argv=None):
     ap.add_argument("--cells", type=int, default=None,
                     help="cells across the silo instead of a preset")
     ap.add_argument("--end-time", type=float, default=16.0)
+    ap.add_argument("--flowing-start", type=float, default=None,
+                    metavar="T", help="run the tutorial's flowing model to "
+                    "t = T first, then the swept settings (fit t >= T + 4)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("-np", dest="np_", type=int, default=1)
     ap.add_argument("--dir", default=None)
@@ -198,6 +234,11 @@ def main(argv=None):
         name += "_A%g" % a.nonlocal_A
     if a.xi_max is not None:
         name += "_xiMax%g" % a.xi_max
+    if a.flowing_start is not None:
+        if not 0 < a.flowing_start <= a.end_time - 4:
+            ap.error("--flowing-start %g: must lie in (0, end time - 4 = %g]"
+                     % (a.flowing_start, a.end_time - 4))
+        name += "_flowing%g" % a.flowing_start
     top = os.path.abspath(a.dir or os.path.join(ROOT, "run", "sweeps",
                                                 name))
     os.makedirs(top, exist_ok=True)
@@ -217,7 +258,8 @@ def main(argv=None):
                     "[ -f \"$case/flowRate.json\" ] && exit 0\n%s\n"
                     % (len(cases) - 1, a.np_, name,
                        " ".join(c for _, c in cases),
-                       case_script("$case", 1).replace("cd $case",
+                       case_script("$case", 1, a.flowing_start,
+                                   a.end_time).replace("cd $case",
                                                        'cd "$case"')))
         print("wrote %s (sbatch %s)" % (path, path))
         return 0
@@ -228,7 +270,8 @@ def main(argv=None):
           % (name, len(cases), len(todo), a.jobs))
     failed = []
     with cf.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
-        futs = {pool.submit(run_case, c, a.np_): (v, c) for v, c in todo}
+        futs = {pool.submit(run_case, c, a.np_, a.flowing_start,
+                            a.end_time): (v, c) for v, c in todo}
         done = 0
         for fut in cf.as_completed(futs):
             v, c = futs[fut]

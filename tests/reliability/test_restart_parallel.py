@@ -3,12 +3,12 @@
 Restart: the silo (N = 64) runs 0 -> 4 in one go, and 0 -> 2 then again
 from the written time 2 (startFrom latestTime) to 4.  Fields are written
 with 17 digits, which round-trips doubles, and the time step is restored
-from 2/uniform/time (the time-step sequence after t = 2 is the same).
-Measured: the fields at t = 2 are identical, the first alpha solve after
-the restart differs from the uninterrupted one at the 1e-4 level of its
-residual (a solver state that is not written; not yet identified), and
-the fields at t = 4 differ by 4.9e-6 relative, Q_hat over t = 1 ... 4 by
-2e-7.  Bounds: 1e-4 on the fields, 1e-6 on Q_hat.
+from 2/uniform/time (the time-step sequence after t = 2 is the same), and
+the written flux phi is not projected again at start-up (initCorrectPhi.H).
+Measured: the fields at t = 4 are identical (difference 0), Q_hat too.
+Before the flux was kept, interFoam's start-up pcorr projection changed phi
+at its tolerance and the fields differed by 4.9e-6.  Bounds: 1e-12 on the
+fields and on Q_hat.
 
 Parallel: decomposePar (simple, 2 x 1) and mpirun -np 2 granularInterFoam
 -parallel to t = 4 give Q_hat within 0.5 % of serial; reconstructPar
@@ -57,8 +57,8 @@ def test_restart_is_exact(serial):
     qb = flowrate.analyse(case, OUTLETS, t_skip=1.0)[0]["Q_hat"]
     print("restart: max relative field difference %.3g; Q_hat %.6f vs "
           "%.6f" % (worst, qa, qb))
-    assert worst <= 1e-4
-    assert abs(qa - qb) <= 1e-6 * qa
+    assert worst <= 1e-12
+    assert abs(qa - qb) <= 1e-12 * qa
 
 
 def test_parallel_matches_serial(serial):
@@ -83,20 +83,29 @@ DILATANCY = (r"(?ms)^(dilatancy\s*\{\s*)type\s+none;",
              r"relaxation 5;")
 
 
+# the state each extension writes, and the file that holds it
+EXTENSION_STATE = {"nonlocal": "fluidity.grains",
+                   "dilatancy": "confiningPressure.grains"}
+
+
+@pytest.mark.parametrize("state", ["written", "deleted"])
 @pytest.mark.parametrize("extension", ["nonlocal", "dilatancy"])
-def test_restart_with_extension(extension):
-    """A restart of the extended silo (N = 64, restart at t = 1) runs and
-    stays with the uninterrupted run at t = 2.  Measured: 4.1e-4 (nonlocal)
-    and 2.2e-3 (dilatancy) relative, the base run's 5e-6 amplified by the
-    creeping coarse silo; deleting the confining-pressure file before the
-    restart gave the same 2.2e-3, so this bound (1e-2) checks that the
-    restart works, not that each written field is needed."""
+def test_restart_with_extension(extension, state):
+    """The extended silo (N = 64) restarted at t = 1 repeats the
+    uninterrupted run at t = 2: measured 1.6e-13 (nonlocal: the g solve is
+    iterative) and 0 (dilatancy), bound 1e-10.  Deleting the written file
+    before the restart tells state from output:
+    - the relaxed confining pressure of dilatancy is state (it relaxes in
+      time): without it the restart departs, by 1.7e-3 (more than 1e-6);
+    - the fluidity g has no time derivative: it is solved again from U and p
+      before its first use, so without the file the restart is as exact
+      (1.5e-13); g is written for output and for postProcess."""
     from silocase import edit
     kw = dict(cells=64, control=dict(ASCII, endTime=2, writeInterval=1))
     if extension == "nonlocal":
         kw["model"] = "nonlocalFluidity"
     cases = []
-    for name, stops in (("once", [2]), ("restarted", [1, 2])):
+    for name, stops in (("once", [2]), ("restarted_" + state, [1, 2])):
         case = silo_case("test_restart_parallel", "%s_%s" % (extension, name),
                          **kw)
         if extension == "dilatancy":
@@ -104,11 +113,16 @@ def test_restart_with_extension(extension):
         for i, end in enumerate(stops):
             edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;",
                  "endTime %d;" % end)
+            if i == 1 and state == "deleted":
+                os.remove(os.path.join(case, "1", EXTENSION_STATE[extension]))
             run("granularInterFoam", case, log="log.granularInterFoam.%d" % i)
         cases.append(case)
     a, b = fields(cases[0], "2"), fields(cases[1], "2")
     worst = max(np.max(np.abs(a[k] - b[k])) / max(np.max(np.abs(a[k])),
                                                   1e-300) for k in a)
-    print("restart with %s: max relative field difference %.3g"
-          % (extension, worst))
-    assert worst <= 1e-2
+    print("restart with %s, state %s: max relative field difference %.3g"
+          % (extension, state, worst))
+    if state == "written" or extension == "nonlocal":
+        assert worst <= 1e-10
+    else:
+        assert worst > 1e-6

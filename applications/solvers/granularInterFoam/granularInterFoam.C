@@ -60,6 +60,7 @@ Description
 #include "solutionGuard.H"
 #include "viscousTransposeTerm.H"
 #include "stopSignals.H"
+#include "IFstream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -77,6 +78,7 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+    #include "restoreTimeValue.H"
     #include "createDynamicFvMesh.H"
     #include "initContinuityErrs.H"
     #include "createDyMControls.H"
@@ -222,6 +224,16 @@ int main(int argc, char *argv[])
             Info<< nl << "Signal received: writing time " << runTime.timeName()
                 << " and stopping" << nl << endl;
             runTime.writeAndEnd();
+        }
+        else if
+        (
+            !runTime.writeTime()
+         && runTime.value() >= runTime.endTime().value()
+          - 0.5*runTime.deltaTValue()
+        )
+        {
+            // The last step is written, on the write schedule or not
+            runTime.writeNow();
         }
         else
         {

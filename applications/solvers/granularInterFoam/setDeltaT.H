@@ -27,5 +27,17 @@ if (adjustTimeStep)
         )
     );
 
+    // Land on endTime.  OpenFOAM adjusts the step to the write times only,
+    // counted from the start time: after a restart at an arbitrary time, or
+    // with endTime off the write schedule, the run would stop up to half a
+    // step short of endTime.  The step only ever shrinks here.
+    const scalar timeToEnd = runTime.endTime().value() - runTime.value();
+    if (timeToEnd > 0 && timeToEnd < 2*runTime.deltaTValue())
+    {
+        const scalar nSteps =
+            std::ceil(timeToEnd/runTime.deltaTValue()*(1 - 1e-9));
+        runTime.setDeltaT(timeToEnd/max(nSteps, scalar(1)), false);
+    }
+
     Info<< "deltaT = " <<  runTime.deltaTValue() << endl;
 }

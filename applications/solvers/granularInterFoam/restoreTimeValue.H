@@ -1,0 +1,25 @@
+// A restart takes its time value from the name of the time directory,
+// which is rounded to timePrecision digits (8 in the tutorials): after an
+// interrupt at an arbitrary time the run would continue from a time that
+// differs from the written state's by up to 1e-8 relative.  The exact value
+// is in <time>/uniform/time; use it when it names the same directory.
+{
+    const fileName timeFile(runTime.timePath()/"uniform"/"time");
+
+    if (isFile(timeFile))
+    {
+        IFstream is(timeFile);
+        const dictionary timeDict(is);
+        scalar value = 0;
+
+        if
+        (
+            timeDict.readIfPresent("value", value)
+         && runTime.timeName(value) == runTime.timeName()
+         && value != runTime.value()
+        )
+        {
+            runTime.setTime(value, runTime.timeIndex());
+        }
+    }
+}
