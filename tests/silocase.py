@@ -54,3 +54,25 @@ def silo_case(group, name, tutorial="twoOrifice", cells=None, preset=None,
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
     run("setFields", case, log="log.setFields")
     return case
+
+
+# granularProperties edit (for edit()): linear dilatancy instead of none
+DILATANCY_ON = (r"(?ms)^(dilatancy\s*\{\s*)type\s+none;",
+                r"\g<1>type linear; phiMax 0.6; phiMin 0.2; phiG 0.2; "
+                r"relaxation 5;")
+
+
+def silo_fields(case, t):
+    """U, p_rgh and alpha.grains (internal, ascii) at time t."""
+    from foamcase import read_internal_scalar, read_internal_vector
+    return {name: reader(os.path.join(case, t, name)) for name, reader in
+            (("U", read_internal_vector), ("p_rgh", read_internal_scalar),
+             ("alpha.grains", read_internal_scalar))}
+
+
+def max_relative_difference(a, b):
+    """Largest max-norm difference of the fields of a and b, relative to
+    each field's max-norm in a."""
+    import numpy as np
+    return max(np.max(np.abs(a[k] - b[k])) / max(np.max(np.abs(a[k])),
+                                                  1e-300) for k in a)

@@ -4,7 +4,7 @@ and PIMPLE controls shared with the silo tutorials."""
 import os
 
 from conftest import transport_properties
-from foamcase import block_box, run, write_dict, write_field
+from foamcase import run, write_dict, write_field
 
 SCHEMES = {
     "ddtSchemes": {"default": "Euler"},

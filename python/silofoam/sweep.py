@@ -24,7 +24,6 @@ import argparse
 import concurrent.futures as cf
 import csv
 import json
-import math
 import os
 import re
 import shutil
@@ -34,7 +33,6 @@ import time
 
 import numpy as np
 
-from . import flowrate
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__))))

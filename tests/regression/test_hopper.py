@@ -9,7 +9,6 @@ balance of siloFlowRate closes to 1e-6.
 
 import os
 
-import numpy as np
 
 from foamcase import read_internal_scalar, run
 from silocase import edit

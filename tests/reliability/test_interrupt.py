@@ -9,11 +9,12 @@ import signal
 import subprocess
 import time
 
-import numpy as np
 import pytest
 
 from foamcase import run, write_dict
 from solvercase import control
+from silocase import (DILATANCY_ON, edit, max_relative_difference,
+                      silo_case, silo_fields)
 from verification.test_column_at_rest import make_column
 
 
@@ -77,19 +78,15 @@ def test_signal_writes_and_restarts(case_dir, sig):
 SILO_CONTROL = {"writeFormat": "ascii", "writePrecision": 17,
                 "writeControl": "timeStep", "writeInterval": 100000,
                 "endTime": 2, "runTimeModifiable": "true"}
-DILATANCY = (r"(?ms)^(dilatancy\s*\{\s*)type\s+none;",
-             r"\g<1>type linear; phiMax 0.6; phiMin 0.2; phiG 0.2; "
-             r"relaxation 5;")
 
 
 def silo(name, setup):
-    from silocase import edit, silo_case
     kw = dict(cells=64, control=SILO_CONTROL)
     if setup == "extensions":
         kw.update(model="nonlocalFluidity", friction=1 / 30)
     case = silo_case("test_interrupt", name, **kw)
     if setup == "extensions":
-        edit(case, "constant/granularProperties", *DILATANCY)
+        edit(case, "constant/granularProperties", *DILATANCY_ON)
     return case
 
 
@@ -104,13 +101,6 @@ def uninterrupted(setup):
     return _uninterrupted[setup]
 
 
-def silo_fields(case, t):
-    from foamcase import read_internal_scalar, read_internal_vector
-    return {n: r(os.path.join(case, t, n)) for n, r in
-            (("U", read_internal_vector), ("p_rgh", read_internal_scalar),
-             ("alpha.grains", read_internal_scalar))}
-
-
 @pytest.mark.parametrize("how", ["SIGTERM", "writeNow"])
 @pytest.mark.parametrize("setup", ["base", "extensions"])
 def test_interrupted_silo_continues_exactly(setup, how):
@@ -123,7 +113,6 @@ def test_interrupted_silo_continues_exactly(setup, how):
     5.5e-11 with the extensions (the fluidity solve converges to its
     tolerance from a restarted initial guess).  Bounds 1e-12 and 1e-9.
     """
-    from silocase import edit
     reference = uninterrupted(setup)
     case = silo("%s_%s" % (setup, how), setup)
     # a run that cannot end before the interrupt (the time-step sequence
@@ -170,8 +159,7 @@ def test_interrupted_silo_continues_exactly(setup, how):
     edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;", "endTime 2;")
     run("granularInterFoam", case, log="log.run2")
     a, b = silo_fields(reference, "2"), silo_fields(case, "2")
-    worst = max(np.max(np.abs(a[k] - b[k])) / max(np.max(np.abs(a[k])),
-                                                  1e-300) for k in a)
+    worst = max_relative_difference(a, b)
     print("%s %s at t = %s: field difference at t = 2 after the restart "
           "%.3g" % (setup, how, stopped, worst))
     assert worst <= (1e-12 if setup == "base" else 1e-9)

@@ -18,21 +18,15 @@ MPI as root needs OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM), set by etc/bashrc.
 
 import os
 
-import numpy as np
 import pytest
 
-from foamcase import read_internal_scalar, read_internal_vector, run
-from silocase import silo_case
+from foamcase import run
+from silocase import (DILATANCY_ON, edit, max_relative_difference,
+                      silo_case, silo_fields as fields)
 from silofoam import flowrate
 
 OUTLETS = ["outletLeft", "outletRight"]
 ASCII = {"writeFormat": "ascii", "writePrecision": 17, "writeInterval": 2}
-
-
-def fields(case, t):
-    return {name: reader(os.path.join(case, t, name)) for name, reader in
-            (("U", read_internal_vector), ("p_rgh", read_internal_scalar),
-             ("alpha.grains", read_internal_scalar))}
 
 
 @pytest.fixture(scope="module")
@@ -47,12 +41,10 @@ def test_restart_is_exact(serial):
     case = silo_case("test_restart_parallel", "restart", cells=64,
                      control=dict(ASCII, endTime=2))
     run("granularInterFoam", case, log="log.granularInterFoam.1")
-    from silocase import edit
     edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;", "endTime 4;")
     run("granularInterFoam", case, log="log.granularInterFoam.2")
     a, b = fields(serial, "4"), fields(case, "4")
-    worst = max(np.max(np.abs(a[k] - b[k])) / max(np.max(np.abs(a[k])),
-                                                  1e-300) for k in a)
+    worst = max_relative_difference(a, b)
     qa = flowrate.analyse(serial, OUTLETS, t_skip=1.0)[0]["Q_hat"]
     qb = flowrate.analyse(case, OUTLETS, t_skip=1.0)[0]["Q_hat"]
     print("restart: max relative field difference %.3g; Q_hat %.6f vs "
@@ -78,11 +70,6 @@ def test_parallel_matches_serial(serial):
     assert qp["mass_balance_rel_error"] < 1e-6
 
 
-DILATANCY = (r"(?ms)^(dilatancy\s*\{\s*)type\s+none;",
-             r"\g<1>type linear; phiMax 0.6; phiMin 0.2; phiG 0.2; "
-             r"relaxation 5;")
-
-
 # the state each extension writes, and the file that holds it
 EXTENSION_STATE = {"nonlocal": "fluidity.grains",
                    "dilatancy": "confiningPressure.grains"}
@@ -100,7 +87,6 @@ def test_restart_with_extension(extension, state):
     - the fluidity g has no time derivative: it is solved again from U and p
       before its first use, so without the file the restart is as exact
       (1.5e-13); g is written for output and for postProcess."""
-    from silocase import edit
     kw = dict(cells=64, control=dict(ASCII, endTime=2, writeInterval=1))
     if extension == "nonlocal":
         kw["model"] = "nonlocalFluidity"
@@ -109,7 +95,7 @@ def test_restart_with_extension(extension, state):
         case = silo_case("test_restart_parallel", "%s_%s" % (extension, name),
                          **kw)
         if extension == "dilatancy":
-            edit(case, "constant/granularProperties", *DILATANCY)
+            edit(case, "constant/granularProperties", *DILATANCY_ON)
         for i, end in enumerate(stops):
             edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;",
                  "endTime %d;" % end)
@@ -118,8 +104,7 @@ def test_restart_with_extension(extension, state):
             run("granularInterFoam", case, log="log.granularInterFoam.%d" % i)
         cases.append(case)
     a, b = fields(cases[0], "2"), fields(cases[1], "2")
-    worst = max(np.max(np.abs(a[k] - b[k])) / max(np.max(np.abs(a[k])),
-                                                  1e-300) for k in a)
+    worst = max_relative_difference(a, b)
     print("restart with %s, state %s: max relative field difference %.3g"
           % (extension, state, worst))
     if state == "written" or extension == "nonlocal":

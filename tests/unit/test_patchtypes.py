@@ -1,8 +1,6 @@
 """silofoam.patchtypes edits the patch types of a boundary file."""
 
-import os
 
-import pytest
 
 from silofoam import patchtypes
 

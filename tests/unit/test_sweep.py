@@ -49,3 +49,34 @@ def test_extension_flags_set_up_cases(tmp_path):
     assert tp["grains"]["nonlocalFluidityCoeffs"]["xiMax"] == 20
     assert read(os.path.join(case, "system", "siloDict"))["preset"] == \
         "coarse"
+
+
+def test_flowing_start_sets_up_two_phases(tmp_path):
+    """--flowing-start T: the tutorial's model files run to T, the swept
+    ones from T on, and the fit starts at T + 4."""
+    top = str(tmp_path / "flow")
+    assert sweep.main(["dip", "--values", "18.75", "--dir", top,
+                       "--nonlocal-A", "0.5", "--friction", "high",
+                       "--flowing-start", "6", "--emit-slurm"]) == 0
+    case = os.path.join(top, "separation_18.75")
+    start = read(os.path.join(case, "constant", "flowingStart",
+                              "transportProperties"))
+    swept = read(os.path.join(case, "constant", "swept",
+                              "transportProperties"))
+    assert start["grains"]["transportModel"] == "muI"
+    assert start["grains"]["muICoeffs"]["mu_s"] == 0.62
+    assert swept["grains"]["transportModel"] == "nonlocalFluidity"
+    assert swept["grains"]["muICoeffs"]["mu_s"] == 0.77
+    script = open(os.path.join(top, "slurm.sh")).read()
+    order = [script.index(s) for s in (
+        "cp constant/flowingStart/* constant", "endTime 6.0;",
+        "log.granularInterFoam.start", "cp constant/swept/* constant",
+        "endTime 16.0;", "--skip 10.0")]
+    assert order == sorted(order)
+
+
+@pytest.mark.parametrize("T", ["0", "13"])
+def test_flowing_start_out_of_range(tmp_path, T):
+    with pytest.raises(SystemExit):
+        sweep.main(["dip", "--dir", str(tmp_path / "x"), "--flowing-start",
+                    T, "--emit-slurm"])

@@ -17,7 +17,6 @@ the check itself can fail.
 """
 
 
-import math
 import os
 
 import numpy as np

@@ -26,7 +26,6 @@ import glob
 import os
 
 import numpy as np
-import pytest
 
 from foamcase import block_box, run, write_dict, write_field
 from solvercase import control, write_common
