@@ -7,16 +7,19 @@
 #     PRESET    coarse (default) | standard | fine
 #     TUTORIAL  twoOrifice (default) | singleOrifice
 #     QSTOP     the run stops once every outlet's grain flux is below QSTOP
-#               (d^2 sqrt(g d), default 0.01, about 0.02 % of the flowing
-#               rate), checked from t = 20 on (runTimeControl); endTime 3000
-#               is only a ceiling
+#               (d^2 sqrt(g d), default 1, 5 % of the coarse silo's flowing
+#               rate per outlet), checked from t = 20 on (runTimeControl);
+#               endTime 3000 is only a ceiling.  The regularised mu(I) never
+#               arrests: the heaps left beside the orifices creep out at a
+#               rate ~ rho g h^2 W/etaMax (about 1 per outlet for etaMax
+#               1800), so "jammed" means outflow below QSTOP
 # Writes run/drain/<TUTORIAL>_<PRESET>/drain.json: drain time, grains left,
 # why the run stopped and the mass-balance error (silofoam.flowrate).
 #------------------------------------------------------------------------------
 set -e
 cd "$(dirname "$0")/.."
 . etc/bashrc
-P=${1:-coarse}; T=${2:-twoOrifice}; QSTOP=${3:-0.01}
+P=${1:-coarse}; T=${2:-twoOrifice}; QSTOP=${3:-1}
 C=run/drain/${T}_$P
 rm -rf "$C"; mkdir -p run/drain; cp -r tutorials/silo/$T "$C"
 cd "$C"
