@@ -31,7 +31,7 @@ F30 = "0.0333333333333"
 
 # name: (sweep, value, sweep flags, levels N, label)
 SERIES = {
-    "twoOrifice": ("dip", 18.75, [], [80, 96, 112, 128, 144, 160, 192],
+    "twoOrifice": ("dip", 18.75, [], [80, 96, 112, 128, 160, 192],
                    "two orifices, base mu(I)"),
     "singleOrifice": ("beverloo", 9.375, [], [64, 96, 128, 160],
                       "single orifice, base mu(I)"),
@@ -59,7 +59,9 @@ LEGACY = {
     ("twoOrifice_A0.5_flowing6", 128): "run/sweeps/flowstart_A0.5",
 }
 
-PRESETS = {96: "coarse", 128: "standard", 192: "fine"}
+# the coarse preset is N = 96 with maxViscousNo 10; the series runs N = 96
+# with the standard controls (maxViscousNo 5)
+PRESETS = {128: "standard", 192: "fine"}
 
 
 def level_dir(series, N):
@@ -104,7 +106,9 @@ def measure(case):
 
 def richardson(dx, q):
     """Least-squares Q = Q0 - c dx^p: (Q0, dQ0, p, dp)."""
-    from scipy.optimize import curve_fit
+    import warnings
+    from scipy.optimize import OptimizeWarning, curve_fit
+    warnings.simplefilter("ignore", OptimizeWarning)
     (Q0, c, p), cov = curve_fit(lambda h, Q0, c, p: Q0 - c * h ** p, dx, q,
                                 p0=(q.max() * 1.1, 5.0, 1.0), maxfev=20000)
     err = np.sqrt(np.diag(cov))
@@ -125,7 +129,7 @@ def table(args):
         qmax = max(r["Q_hat"] for r in rows)
         flowing = [r for r in rows if r["Q_hat"] > 0.3 * qmax]
         fit = None
-        if len(flowing) >= 4:
+        if len(flowing) >= 3:
             fit = richardson(np.array([r["dx"] for r in flowing]),
                              np.array([r["Q_hat"] for r in flowing]))
         big = [r for r in flowing if r["N"] >= 96]
@@ -148,12 +152,16 @@ def table(args):
                             r["wall_s"], r["steps"],
                             1e6 * r["wall_s"] / (r["cells"] * r["steps"])))
         lines.append("")
-        if fit:
+        if fit and len(flowing) > 3:
             lines.append("Richardson over %d flowing levels: Q₀ = %.1f ± %.1f,"
                          " observed order p = %.2f ± %.2f."
                          % (len(flowing), fit[0], fit[1], fit[2], fit[3]))
+        elif fit:
+            lines.append("Richardson through the 3 flowing levels (exact, no "
+                         "uncertainty): Q₀ = %.1f, observed order p = %.2f."
+                         % (fit[0], fit[2]))
         else:
-            lines.append("Fewer than 4 flowing levels: no Richardson fit.")
+            lines.append("Fewer than 3 flowing levels: no Richardson fit.")
         if q_exp is not None:
             lines.append("Wall time ∝ N^%.1f (levels N ≥ 96)." % q_exp)
         lines.append("")
