@@ -133,25 +133,26 @@ def _set_block(path, name, body):
         f.write(s2)
 
 def case_script(case, np_, flowing_start=None, end_time=None):
-    run = "granularInterFoam > log.granularInterFoam 2>&1"
+    solve = "granularInterFoam > %s 2>&1"
+    decompose = ""
     skip = case_skip
     if np_ > 1:
         _edit(os.path.join(case, "system", "decomposeParDict"),
               "numberOfSubdomains", str(np_))
         _edit(os.path.join(case, "system", "decomposeParDict"), "n",
               "(%d 1 1)" % np_)
-        run = ("decomposePar > log.decomposePar 2>&1 && mpirun -np %d "
-               "granularInterFoam -parallel > log.granularInterFoam 2>&1"
-               % np_)
+        decompose = "decomposePar > log.decomposePar 2>&1; "
+        solve = "mpirun -np %d granularInterFoam -parallel > %%s 2>&1" % np_
+    run = decompose + solve % "log.granularInterFoam"
     if flowing_start is not None:
+        # the second run restarts from the written (decomposed) state
         skip = flowing_start + 4.0
         set_end = "sed -i 's/^endTime .*/endTime %r;/' system/controlDict; "
         run = ("cp constant/flowingStart/* constant; "
-               + set_end % flowing_start
-               + run.replace("log.granularInterFoam",
-                             "log.granularInterFoam.start")
+               + set_end % flowing_start + decompose
+               + solve % "log.granularInterFoam.start"
                + "; cp constant/swept/* constant; "
-               + set_end % end_time + run)
+               + set_end % end_time + solve % "log.granularInterFoam")
     return ("set -e; . %s/etc/bashrc; cd %s; "
             "/usr/bin/python3 -m silofoam.silomesh . > log.silomesh 2>&1; "
             "blockMesh > log.blockMesh 2>&1; rm -rf 0; cp -r 0.orig 0; "
