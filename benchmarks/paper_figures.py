@@ -24,6 +24,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SWEEPS = os.path.join(ROOT, "run", "sweeps")
 sys.path.insert(0, os.path.join(ROOT, "python"))
 
+from silofoam.sweep import beverloo_fit  # noqa: E402
+
 SWEEP = "python3 -m silofoam.sweep"
 DIP = "dip"
 BEV = "beverloo"
@@ -99,11 +101,6 @@ def points(folders):
                 with open(path) as f:
                     out.setdefault(v, json.load(f)["Q_hat"])
     return dict(sorted(out.items()))
-
-
-def beverloo_fit(W, Q):
-    from silofoam.sweep import beverloo_fit as fit
-    return fit(np.asarray(W), np.asarray(Q))
 
 
 def figure(name, spec, out):

@@ -130,29 +130,26 @@ COEFFICIENT_CASES = list(coefficient_cases()) + [
      [TP, "writeFields", "not a switch"]),
 ]
 
-# (label, model set-up, granularProperties entries, texts)
+# (label, granularProperties entries, texts)
 GRANULAR_CASES = [
-    ("unknown_key", "muI", {"bodyForceDirectoin": "(1 0 0)"},
+    ("unknown_key", {"bodyForceDirectoin": "(1 0 0)"},
      [GP, "Unknown entry 'bodyForceDirectoin'"]),
-    ("zero_body_force_direction", "muI", {"bodyForceDirection": "(0 0 0)"},
+    ("zero_body_force_direction", {"bodyForceDirection": "(0 0 0)"},
      [GP, "bodyForceDirection", "zero length"]),
-    ("bad_viscousTranspose", "muI", {"viscousTranspose": "explicit"},
+    ("bad_viscousTranspose", {"viscousTranspose": "explicit"},
      [GP, "viscousTranspose", "explicit", "etaDifference"]),
-    ("friction_F_and_mu_w", "muI",
+    ("friction_F_and_mu_w",
      {"wallFriction": dict(FRICTION_MU_W, F=0.5)}, [GP, "not both"]),
-    ("friction_no_coefficient", "muI", {"wallFriction": {"type": "HeleShaw"}},
+    ("friction_no_coefficient", {"wallFriction": {"type": "HeleShaw"}},
      [GP, "either 'F' or both 'mu_w' and 'Wd'"]),
-    ("friction_bad_type", "muI", {"wallFriction": dict(FRICTION,
-                                                       type="heleShaw")},
+    ("friction_bad_type", {"wallFriction": dict(FRICTION, type="heleShaw")},
      [GP, "heleShaw", "HeleShaw", "none"]),
-    ("friction_none_with_F", "muI", {"wallFriction": {"type": "none",
-                                                      "F": 0.5}},
+    ("friction_none_with_F", {"wallFriction": {"type": "none", "F": 0.5}},
      [GP, "Unknown entry 'F'"]),
-    ("dilatancy_bad_type", "muI", {"dilatancy": dict(DILATANCY,
-                                                     type="quadratic")},
+    ("dilatancy_bad_type", {"dilatancy": dict(DILATANCY, type="quadratic")},
      [GP, "quadratic", "linear", "none"]),
-    ("dilatancy_none_with_phiG", "muI", {"dilatancy": {"type": "none",
-                                                       "phiG": 0.2}},
+    ("dilatancy_none_with_phiG", {"dilatancy": {"type": "none",
+                                                "phiG": 0.2}},
      [GP, "Unknown entry 'phiG'"]),
 ]
 
@@ -229,10 +226,9 @@ def test_bad_coefficient(prior_run, case_dir, label, model, entry, value,
     refused(case_dir, expect, changed=("constant/" + TP, "constant/" + GP))
 
 
-@pytest.mark.parametrize("label,model,entries,expect", GRANULAR_CASES,
+@pytest.mark.parametrize("label,entries,expect", GRANULAR_CASES,
                          ids=[c[0] for c in GRANULAR_CASES])
-def test_bad_granular_properties(prior_run, case_dir, label, model, entries,
-                                 expect):
+def test_bad_granular_properties(prior_run, case_dir, label, entries, expect):
     copy_prior(prior_run, case_dir)
     write_dict(os.path.join(case_dir, "constant", GP), entries)
     refused(case_dir, expect, changed=("constant/" + GP,))
