@@ -1,10 +1,11 @@
 """Stability map of granularInterFoam at the extremes (docs/stability.md).
 
-One axis at a time from the coarse two-orifice silo (N = 96, medium
-friction, etaMax 1800, t = 0 ... END): friction beyond high, Hele-Shaw F
-up to 2/15 per d (the paper's 2) and beyond, nonlocal A up to 2, phiG up to
-1, orifice width from 2 cells to 80 % of the silo, etaMax from 1e2 to 1e5,
-and time steps beyond the controller's limits.  Each run is classified:
+One axis at a time from the two-orifice silo of a preset (coarse N = 96 or
+standard N = 128; medium friction, etaMax 1800, t = 0 ... END from rest):
+friction beyond high, Hele-Shaw F up to 2/15 per d (the paper's 2) and
+beyond, nonlocal A up to 2, phiG up to 1, orifice width from 2 cells to
+about 80 % of the silo, etaMax from 1e2 to 1e5, time steps beyond the
+controller's limits, and combinations.  Each run is classified:
 
   steady flow      finished, Q_hat >= 15 % of the base case
   creeping         finished, 1 % <= Q_hat < 15 % of the base case (the
@@ -13,9 +14,12 @@ and time steps beyond the controller's limits.  Each run is classified:
   diverged         stopped by the solution guard (non-zero exit); the
                    step count after the first trouble is reported
 
-    /usr/bin/python3 benchmarks/stability_map.py [--jobs 2] [--only NAME,...]
+    /usr/bin/python3 benchmarks/stability_map.py [--preset standard]
+        [--jobs 2] [--only NAME,...] [--table]
 
-writes benchmarks/_work/stability/<name>/ and docs/stability-table.md.
+writes benchmarks/_work/stability[_standard]/<name>/ (each with row.json,
+so that separate processes may run different cases) and
+docs/stability-table[-standard].md.
 """
 
 import argparse
@@ -33,7 +37,12 @@ sys.path.insert(0, os.path.join(ROOT, "python"))
 
 from silofoam import flowrate  # noqa: E402
 
-WORK = os.path.join(ROOT, "benchmarks", "_work", "stability")
+#: preset: (work folder, table, cells across the silo)
+PRESETS = {
+    "coarse": ("stability", "stability-table.md", 96),
+    "standard": ("stability_standard", "stability-table-standard.md", 128),
+}
+SILO_WIDTH = 150.0      # the tutorials' siloWidth in d
 
 # name: (axis, tutorial, end time, edits)
 #   edits: list of (file, regex, replacement)
@@ -53,8 +62,9 @@ DILATANCY = lambda g: [("constant/granularProperties",  # noqa: E731
                         r"(?ms)^(dilatancy\s*\{\s*)type\s+none;",
                         r"\g<1>type linear; phiMax 0.6; phiMin 0.2; "
                         "phiG %r; relaxation 5;" % g)]
-WIDTH = lambda w: [("system/siloDict",  # noqa: E731
-                    r"(?m)^(orificeWidth\s+)[^;]+;", r"\g<1>%r;" % w)]
+WIDTH_CELLS = lambda n: lambda N: [  # noqa: E731
+    ("system/siloDict", r"(?m)^(orificeWidth\s+)[^;]+;",
+     r"\g<1>%r;" % (n * SILO_WIDTH / N))]
 ETA = lambda e: [("constant/transportProperties",  # noqa: E731
                   r"(?m)^(\s+etaMax\s+)[^;]+;", r"\g<1>%r;" % e)]
 CONTROL = lambda k, v: [("system/presetControls",  # noqa: E731
@@ -71,9 +81,10 @@ CASES = {
     "A_2": ("nonlocal A", "twoOrifice", 8, NONLOCAL(2.0)),
     "phiG_1": ("dilatancy phiG", "twoOrifice", 8, DILATANCY(1.0)),
     "W_2cells": ("orifice width (single)", "singleOrifice", 8,
-                 WIDTH(3.125)),
+                 WIDTH_CELLS(2)),
+    # 76 of 96 or 102 of 128 cells: 79 % and 80 % of the silo
     "W_79pct": ("orifice width (single)", "singleOrifice", 4,
-                WIDTH(118.75)),
+                lambda N: WIDTH_CELLS(2 * round(0.4 * N))(N)),
     "etaMax_1e2": ("etaMax", "twoOrifice", 8, ETA(1e2)),
     "etaMax_1e5": ("etaMax", "twoOrifice", 0.5, ETA(1e5)),
     "viscousNo_100": ("time step", "twoOrifice", 8,
@@ -82,6 +93,10 @@ CASES = {
                 CONTROL("maxCo", 5) + CONTROL("maxAlphaCo", 5)),
     "all_three": ("combination", "twoOrifice", 8,
                   WALL(1 / 30) + DILATANCY(0.2) + NONLOCAL(0.5)),
+    "friction_extreme_F_paper2": ("combination", "twoOrifice", 8,
+                                  FRICTION(1.0, 0.7) + WALL(2 / 15)),
+    "A_2_phiG_1": ("combination", "twoOrifice", 8,
+                   NONLOCAL(2.0) + DILATANCY(1.0)),
 }
 
 
@@ -96,24 +111,35 @@ def edit(case, rel, pattern, repl):
         f.write(s2)
 
 
-def run_case(name):
+def prepare_case(name, preset, case):
+    """Copy the tutorial of case NAME to CASE at PRESET, apply its edits and
+    write the mesh dictionaries (silomesh); the edits must each match once."""
     axis, tutorial, end, edits = CASES[name]
-    case = os.path.join(WORK, name)
+    cells = PRESETS[preset][2]
+    if callable(edits):
+        edits = edits(cells)
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", tutorial), case)
-    edit(case, "system/siloDict", r"(?m)^preset\s+\w+;", "preset coarse;")
+    edit(case, "system/siloDict", r"(?m)^preset\s+\w+;",
+         "preset %s;" % preset)
     edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;",
          "endTime %r;" % end)
-    sh = ". %s/etc/bashrc; cd %s; " % (ROOT, case)
     for rel, pat, rep in edits:         # geometry first: silomesh reads it
         if rel == "system/siloDict":
             edit(case, rel, pat, rep)
-    subprocess.run(sh + "/usr/bin/python3 -m silofoam.silomesh . > "
-                   "log.silomesh 2>&1", shell=True, executable="/bin/bash",
-                   check=True)
+    subprocess.run(". %s/etc/bashrc; cd %s; /usr/bin/python3 -m "
+                   "silofoam.silomesh . > log.silomesh 2>&1" % (ROOT, case),
+                   shell=True, executable="/bin/bash", check=True)
     for rel, pat, rep in edits:
         if rel != "system/siloDict":
             edit(case, rel, pat, rep)
+
+
+def run_case(name, preset):
+    axis, tutorial, end, _ = CASES[name]
+    case = os.path.join(ROOT, "benchmarks", "_work", PRESETS[preset][0], name)
+    prepare_case(name, preset, case)
+    sh = ". %s/etc/bashrc; cd %s; " % (ROOT, case)
     subprocess.run(sh + "blockMesh > log.blockMesh 2>&1 && rm -rf 0 && "
                    "cp -r 0.orig 0 && setFields > log.setFields 2>&1",
                    shell=True, executable="/bin/bash", check=True)
@@ -130,12 +156,14 @@ def run_case(name):
     if proc.returncode:
         row["class"] = "diverged" if m else "failed"
         row["message"] = m.group(3).strip() if m else log[-300:]
-        return row
-    outlets = (["outletLeft", "outletRight"] if tutorial == "twoOrifice"
-               else ["outlet"])
-    res, _ = flowrate.analyse(case, outlets, t_skip=min(2.0, end / 2))
-    row.update(Q_hat=round(res["Q_hat"], 3), steady=res["steady"],
-               mass_balance=res["mass_balance_rel_error"])
+    else:
+        outlets = (["outletLeft", "outletRight"] if tutorial == "twoOrifice"
+                   else ["outlet"])
+        res, _ = flowrate.analyse(case, outlets, t_skip=min(2.0, end / 2))
+        row.update(Q_hat=round(res["Q_hat"], 3), steady=res["steady"],
+                   mass_balance=res["mass_balance_rel_error"])
+    with open(os.path.join(case, "row.json"), "w") as f:
+        json.dump(row, f, indent=1)
     return row
 
 
@@ -167,33 +195,44 @@ def write_table(rows, path):
                              % r.get("mass_balance", float("nan")))))
 
 
+def stored_rows(work):
+    """The rows of the cases that have finished, in the order of CASES."""
+    rows = []
+    for name in CASES:
+        path = os.path.join(work, name, "row.json")
+        if os.path.exists(path):
+            with open(path) as f:
+                rows.append(json.load(f))
+    return rows
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser()
+    ap.add_argument("--preset", choices=sorted(PRESETS), default="coarse")
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--only", default=None)
     ap.add_argument("--table", action="store_true",
                     help="only rewrite the table from the stored rows")
     a = ap.parse_args(argv)
     names = a.only.split(",") if a.only else list(CASES)
-    os.makedirs(WORK, exist_ok=True)
-    store = os.path.join(WORK, "rows.json")
-    done = {r["name"]: r for r in json.load(open(store))} \
-        if os.path.exists(store) else {}
+    unknown = [n for n in names if n not in CASES]
+    if unknown:
+        ap.error("unknown case(s) %s; known: %s"
+                 % (", ".join(unknown), ", ".join(CASES)))
+    work_name, table, _ = PRESETS[a.preset]
+    work = os.path.join(ROOT, "benchmarks", "_work", work_name)
+    os.makedirs(work, exist_ok=True)
 
     def finish():
-        rows = sorted(done.values(), key=lambda r: list(CASES).index(
-            r["name"]))
-        rows = classify([dict(r) for r in rows])
-        json.dump(list(done.values()), open(store, "w"), indent=1)
-        write_table(rows, os.path.join(ROOT, "docs", "stability-table.md"))
+        write_table(classify(stored_rows(work)),
+                    os.path.join(ROOT, "docs", table))
 
     if a.table:
         finish()
         return 0
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        for r in pool.map(run_case, names):
+        for r in pool.map(lambda n: run_case(n, a.preset), names):
             print(json.dumps(r), flush=True)
-            done[r["name"]] = r
             finish()          # the table is kept up to date as cases finish
     return 0
 
