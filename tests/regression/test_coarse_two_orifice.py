@@ -6,7 +6,9 @@ silo sits on the creeping branch (docs/numerics.md), so the number is a
 regression value, not a physical flow rate.
 
 Reference: Q_hat = 4.821 over t in [1, 5], measured with this solver and
-exactly these settings (maxViscousNo 5) on 2026-12-12.  Tolerance 2 %.
+exactly these settings (maxViscousNo 5) on 2026-12-12, and again after
+the alpha tolerance went from 1e-8 to 1e-12 (4.8207).  Tolerance 0.5 %
+(it was 2 % until the reference was re-measured).
 (With maxViscousNo 1 the same case gives 4.510: the creeping branch moves
 7 % with the time step, docs/numerics.md.)  Mass balance: the grain volume plus the time integral of
 the logged outlet grain flux equals the initial volume to 1e-6.
@@ -19,7 +21,7 @@ from silocase import silo_case
 from silofoam import flowrate
 
 Q_REF = 4.821
-Q_TOL = 0.02
+Q_TOL = 0.005
 
 
 @pytest.fixture(scope="module")
