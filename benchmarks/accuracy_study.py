@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Accuracy against wall time: grid series of the standard silos (issue G).
 
-    benchmarks/accuracy_study.py run   [--jobs 2] [--series NAME,...]
+    benchmarks/accuracy_study.py run   [--series NAME,...]
     benchmarks/accuracy_study.py table
 
 run: every missing level of every series, as silofoam.sweep cases under
@@ -10,6 +10,11 @@ table: collects Q_hat, wall time (ClockTime of the solver logs), time steps
 and cells of each level, fits Q_hat(dx) = Q0 - c dx^p (Richardson, least
 squares over the flowing levels) and wall ~ N^q, and writes
 docs/accuracy-table.md and docs/accuracy.png.
+
+Both modes also cover the grid dependence of the answers the sweeps
+compare (RATIOS): the dip, Q_hat(L)/Q_hat(28.125 d), and Beverloo's C and
+k, at N = 96, 128 and 160.  The separations and widths differ per grid
+because the orifice edges must lie on cell faces.
 
 Levels run before this script existed are read from where they were run
 (LEGACY).  Wall times are measured with two runs sharing the 2 cores.
@@ -33,17 +38,17 @@ F30 = "0.0333333333333"
 SERIES = {
     "twoOrifice": ("dip", 18.75, [], [80, 96, 112, 128, 160, 192],
                    "two orifices, base mu(I)"),
-    "singleOrifice": ("beverloo", 9.375, [], [64, 96, 128, 160],
+    "singleOrifice": ("beverloo", 9.375, [], [64, 96, 128, 160, 192, 224],
                       "single orifice, base mu(I)"),
     "twoOrifice_F0.0333": ("dip", 18.75, ["--wall-friction", F30],
-                           [80, 96, 112, 128],
+                           [80, 96, 112, 128, 160],
                            "two orifices, wall friction F = 1/30"),
     "twoOrifice_phiG0.2": ("dip", 18.75, ["--phi-g", "0.2"],
-                           [80, 96, 112, 128],
+                           [80, 96, 112, 128, 160],
                            "two orifices, dilatancy phiG = 0.2"),
     "twoOrifice_A0.5_flowing6": ("dip", 18.75, ["--nonlocal-A", "0.5",
                                                 "--flowing-start", "6"],
-                                 [96, 112, 128],
+                                 [96, 112, 128, 144, 160],
                                  "two orifices, nonlocal A = 0.5, flowing"),
 }
 
@@ -58,6 +63,26 @@ LEGACY = {
                                  "separation_18.75",
     ("twoOrifice_A0.5_flowing6", 128): "run/sweeps/flowstart_A0.5",
 }
+
+# Grid dependence of the dip and of Beverloo k: sweep -> (key, values per
+# N, folder per N).  L = 0 is the single orifice of width 2 W = 18.75 d (the
+# two are the same mesh and give the same Q_hat), so it is read from the
+# Beverloo sweep where the dip sweep lacks it.
+RATIOS = {
+    "dip": ("separation",
+            {96: [0, 9.375, 18.75, 28.125], 128: [0, 9.375, 18.75, 28.125],
+             160: [0, 9.375, 18.75, 28.125]},
+            {96: "run/sweeps/grid_dip/N96", 128: "run/sweeps/dip_medium",
+             160: "run/sweeps/grid_dip/N160"}),
+    "beverloo": ("orificeWidth",
+                 {96: [6.25, 9.375, 12.5, 18.75],
+                  128: [7.03125, 9.375, 14.0625, 18.75],
+                  160: [7.5, 9.375, 18.75]},
+                 {96: "run/sweeps/grid_beverloo/N96",
+                  128: "run/sweeps/beverloo",
+                  160: "run/sweeps/grid_beverloo/N160"}),
+}
+DIP_FAR = 28.125        # the reference separation of the dip ratios
 
 # the coarse preset is N = 96 with maxViscousNo 10; the series runs N = 96
 # with the standard controls (maxViscousNo 5)
@@ -74,7 +99,84 @@ def level_dir(series, N):
     return case
 
 
+def ratio_case(sweep, N, value):
+    """The run of SWEEP at N and VALUE: its own folder, then the runs that
+    other studies made of the same case."""
+    key, _, folders = RATIOS[sweep]
+    candidates = [os.path.join(ROOT, folders[N], "%s_%g" % (key, value))]
+    if sweep == "dip" and value == 18.75:
+        candidates.append(level_dir("twoOrifice", N))
+    if sweep == "beverloo" and value == 9.375:
+        candidates.append(level_dir("singleOrifice", N))
+    if sweep == "dip" and value == 0:
+        candidates.append(ratio_case("beverloo", N, 18.75))
+    for c in candidates:
+        if os.path.exists(os.path.join(c, "flowRate.json")):
+            return c
+    return candidates[0]
+
+
+def run_ratios():
+    for sweep, (_, values, folders) in RATIOS.items():
+        for N, vals in values.items():
+            for v in vals:
+                if os.path.exists(os.path.join(ratio_case(sweep, N, v),
+                                               "flowRate.json")):
+                    continue
+                cmd = [sys.executable, "-m", "silofoam.sweep", sweep,
+                       "--values", repr(v), "--cells", str(N), "--jobs", "1",
+                       "--dir", os.path.join(ROOT, folders[N])]
+                print(" ".join(cmd), flush=True)
+                subprocess.run(". %s/etc/bashrc && %s"
+                               % (ROOT, " ".join(cmd)), shell=True,
+                               executable="/bin/bash", check=True)
+
+
+def ratio_lines():
+    """Tables of the dip ratios and the Beverloo fit per grid."""
+    from silofoam.sweep import beverloo_fit
+    q = {}
+    for sweep, (_, values, _) in RATIOS.items():
+        for N, vals in values.items():
+            for v in vals:
+                c = ratio_case(sweep, N, v)
+                if os.path.exists(os.path.join(c, "flowRate.json")):
+                    q[sweep, N, v] = measure(c)["Q_hat"]
+    seps = sorted({v for vals in RATIOS["dip"][1].values() for v in vals})
+    lines = ["## Grid dependence of the dip (two orifices, base mu(I))", "",
+             "Q̂(L), and in brackets Q̂(L)/Q̂(%g d)." % DIP_FAR, "",
+             "| N | " + " | ".join("L = %g d" % L for L in seps) + " |",
+             "|---|" + "---|" * len(seps)]
+    for N in sorted(RATIOS["dip"][1]):
+        far = q.get(("dip", N, DIP_FAR))
+        cells = []
+        for L in seps:
+            v = q.get(("dip", N, L))
+            cells.append("—" if v is None else "%.2f" % v if far is None
+                         else "%.2f (%.3f)" % (v, v / far))
+        lines.append("| %d | %s |" % (N, " | ".join(cells)))
+    lines += ["", "## Grid dependence of Beverloo's fit (single orifice, "
+              "base mu(I))", "",
+              "Q̂ = C (W − k)^1.5 fitted over the widths of each grid.", "",
+              "| N | widths W/d: Q̂ | C | k/d |", "|---|---|---|---|"]
+    for N, vals in sorted(RATIOS["beverloo"][1].items()):
+        got = [(W, q[("beverloo", N, W)]) for W in vals
+               if ("beverloo", N, W) in q]
+        fit = "| — | — |"
+        if len(got) >= 3:
+            C, dC, k, dk = beverloo_fit(np.array([w for w, _ in got]),
+                                        np.array([v for _, v in got]))
+            fit = "| %.3f ± %.3f | %.2f ± %.2f |" % (C, dC, k, dk)
+        lines.append("| %d | %s %s" % (N, ", ".join("%g: %.2f" % g
+                                                     for g in got), fit))
+    return lines + [""]
+
+
 def run(args):
+    if args.series in (None, "ratios"):
+        run_ratios()
+    if args.series == "ratios":
+        return
     for series in (args.series.split(",") if args.series else SERIES):
         sweep, value, flags, levels, _ = SERIES[series]
         for N in levels:
@@ -165,6 +267,7 @@ def table(args):
         if q_exp is not None:
             lines.append("Wall time ∝ N^%.1f (levels N ≥ 96)." % q_exp)
         lines.append("")
+    lines += ratio_lines()
     with open(os.path.join(ROOT, "docs", "accuracy-table.md"), "w") as f:
         f.write("\n".join(lines))
     os.makedirs(GRID, exist_ok=True)
@@ -209,7 +312,9 @@ def plot(summary):
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="accuracy_study.py")
     ap.add_argument("mode", choices=("run", "table"))
-    ap.add_argument("--series", default=None)
+    ap.add_argument("--series", default=None,
+                    help="comma-separated series, or 'ratios' for the dip "
+                    "and Beverloo grid study only")
     a = ap.parse_args(argv)
     sys.path.insert(0, os.path.join(ROOT, "python"))
     return run(a) if a.mode == "run" else table(a)

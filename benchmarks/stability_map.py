@@ -69,6 +69,10 @@ ETA = lambda e: [("constant/transportProperties",  # noqa: E731
                   r"(?m)^(\s+etaMax\s+)[^;]+;", r"\g<1>%r;" % e)]
 CONTROL = lambda k, v: [("system/presetControls",  # noqa: E731
                          r"(?m)^%s\s+[^;]+;" % k, "%s %s;" % (k, v))]
+FIXED_DT = lambda dt: [("system/controlDict",  # noqa: E731
+                        r"(?m)^adjustTimeStep\s+yes;", "adjustTimeStep no;"),
+                       ("system/controlDict", r"(?m)^deltaT\s+[^;]+;",
+                        "deltaT %r;" % dt)]
 
 CASES = {
     "base": ("base", "twoOrifice", 8, []),
@@ -91,6 +95,10 @@ CASES = {
                       CONTROL("maxViscousNo", 100)),
     "maxCo_5": ("time step", "twoOrifice", 8,
                 CONTROL("maxCo", 5) + CONTROL("maxAlphaCo", 5)),
+    # beyond the controller: a fixed step of maxDeltaT (about 20 times the
+    # viscous limit at N = 128), and an absurd one the guard must stop
+    "fixed_dt_0.05": ("time step (fixed)", "twoOrifice", 8, FIXED_DT(0.05)),
+    "fixed_dt_5": ("time step (fixed)", "twoOrifice", 500, FIXED_DT(5.0)),
     "all_three": ("combination", "twoOrifice", 8,
                   WALL(1 / 30) + DILATANCY(0.2) + NONLOCAL(0.5)),
     "friction_extreme_F_paper2": ("combination", "twoOrifice", 8,
