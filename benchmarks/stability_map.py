@@ -36,6 +36,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "python"))
 
 from silofoam import flowrate  # noqa: E402
+from silofoam.foamfield import read_internal_scalar  # noqa: E402
 
 #: preset: (work folder, table, cells across the silo)
 PRESETS = {
@@ -119,10 +120,12 @@ def edit(case, rel, pattern, repl):
         f.write(s2)
 
 
-def prepare_case(name, preset, case):
+def prepare_case(name, preset, case, end=None):
     """Copy the tutorial of case NAME to CASE at PRESET, apply its edits and
-    write the mesh dictionaries (silomesh); the edits must each match once."""
-    axis, tutorial, end, edits = CASES[name]
+    write the mesh dictionaries (silomesh); the edits must each match once.
+    END replaces the map's end time."""
+    axis, tutorial, map_end, edits = CASES[name]
+    end = map_end if end is None else end
     cells = PRESETS[preset][2]
     if callable(edits):
         edits = edits(cells)
@@ -132,6 +135,8 @@ def prepare_case(name, preset, case):
          "preset %s;" % preset)
     edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;",
          "endTime %r;" % end)
+    edit(case, "system/controlDict", r"(?m)^writeFormat\s+\w+;",
+         "writeFormat ascii;")        # last_alpha_range reads ascii
     for rel, pat, rep in edits:         # geometry first: silomesh reads it
         if rel == "system/siloDict":
             edit(case, rel, pat, rep)
@@ -143,10 +148,26 @@ def prepare_case(name, preset, case):
             edit(case, rel, pat, rep)
 
 
-def run_case(name, preset):
-    axis, tutorial, end, _ = CASES[name]
-    case = os.path.join(ROOT, "benchmarks", "_work", PRESETS[preset][0], name)
-    prepare_case(name, preset, case)
+def last_alpha_range(case):
+    """(min, max) of alpha.grains at the latest written time."""
+    times = [d for d in os.listdir(case)
+             if re.fullmatch(r"[0-9.e+-]+", d) and d != "0"]
+    if not times:
+        return None
+    last = max(times, key=float)
+    a = read_internal_scalar(os.path.join(case, last, "alpha.grains"))
+    return float(a.min()), float(a.max())
+
+
+def run_case(name, preset, case=None, end=None):
+    """Set up, run and measure case NAME at PRESET (in CASE, to END: the
+    map's folder and end time unless given); returns its row."""
+    axis, tutorial, map_end, _ = CASES[name]
+    end = map_end if end is None else end
+    if case is None:
+        case = os.path.join(ROOT, "benchmarks", "_work", PRESETS[preset][0],
+                            name)
+    prepare_case(name, preset, case, end)
     sh = ". %s/etc/bashrc; cd %s; " % (ROOT, case)
     subprocess.run(sh + "blockMesh > log.blockMesh 2>&1 && rm -rf 0 && "
                    "cp -r 0.orig 0 && setFields > log.setFields 2>&1",
@@ -160,16 +181,19 @@ def run_case(name, preset):
     row = {"name": name, "axis": axis, "end": end, "exit": proc.returncode,
            "steps": steps, "wall_s": round(wall, 1)}
     m = re.search(r"Numerical trouble at time (\S+) \(time index (\d+)\):"
-                  r"\n\s*(.*)", log)
+                  r"\n\s*(.*)\n\s*(.*)", log)
     if proc.returncode:
         row["class"] = "diverged" if m else "failed"
-        row["message"] = m.group(3).strip() if m else log[-300:]
+        row["message"] = ("t = %s (step %s): %s, %s"
+                          % (m.group(1), m.group(2), m.group(3).strip(),
+                             m.group(4).strip()) if m else log[-300:])
     else:
         outlets = (["outletLeft", "outletRight"] if tutorial == "twoOrifice"
                    else ["outlet"])
         res, _ = flowrate.analyse(case, outlets, t_skip=min(2.0, end / 2))
         row.update(Q_hat=round(res["Q_hat"], 3), steady=res["steady"],
-                   mass_balance=res["mass_balance_rel_error"])
+                   mass_balance=res["mass_balance_rel_error"],
+                   alpha_range=last_alpha_range(case))
     with open(os.path.join(case, "row.json"), "w") as f:
         json.dump(row, f, indent=1)
     return row
@@ -190,6 +214,17 @@ def classify(rows):
     return rows
 
 
+def note(r):
+    """The last column: the guard's message, or the mass balance and the
+    final range of alpha."""
+    if "message" in r:
+        return r["message"]
+    s = "mass balance %.1e" % r.get("mass_balance", float("nan"))
+    if r.get("alpha_range"):
+        s += ", α in [%.2g, %.6g]" % tuple(r["alpha_range"])
+    return s
+
+
 def write_table(rows, path):
     with open(path, "w") as f:
         f.write("| case | axis | t_end | class | Q̂ (t ≥ 2) | steps | "
@@ -198,9 +233,7 @@ def write_table(rows, path):
             f.write("| %s | %s | %g | %s | %s | %d | %.0f | %s |\n"
                     % (r["name"], r["axis"], r["end"], r["class"],
                        "%.3f" % r["Q_hat"] if "Q_hat" in r else "—",
-                       r["steps"], r["wall_s"],
-                       r.get("message", "mass balance %.1e"
-                             % r.get("mass_balance", float("nan")))))
+                       r["steps"], r["wall_s"], note(r)))
 
 
 def stored_rows(work):
