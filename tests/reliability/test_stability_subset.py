@@ -9,9 +9,12 @@ and in [0, 1] to ALPHA_TOL at the end, and the mass balance closed to
 1e-6.  Measured overshoots (2026-12-12): below 1e-7, except etaMax 1e2
 (2.9e-6, Delta t 10 times larger) and the fixed step (3.4e-5).
 
-The absurd fixed step (Delta t = 5) must instead be stopped by the guard
-within 10 steps, with a message naming the field, the location and the
-time, and write no time directory.  The rest of the map (the standard silo
+Two fixed steps must instead be stopped by the guard, with a message that
+names the field, the cell and its location and the time, and write no time
+directory: the absurd Delta t = 5 (|U| beyond 10 free-fall speeds after
+step 1) and, on the standard silo, Delta t = 0.05 (viscous number about
+100: the Courant number goes 0.25, 0.48, 4.1, 5.7, then above 10 at step
+13).  The rest of the map (the standard silo
 to t = 8, 17 cases, about 2 hours) is a benchmark, not a test.
 """
 
@@ -55,14 +58,18 @@ def test_extreme_runs_stay_bounded(name):
     assert np.all(np.isfinite(alpha))
 
 
-def test_absurd_fixed_step_is_stopped():
-    name = "fixed_dt_5"
-    row = stability_map.run_case(name, "coarse", case=case_path(name))
+@pytest.mark.parametrize("name,preset,field", [
+    ("fixed_dt_5", "coarse", "U"),            # |U| beyond free fall, step 1
+    ("fixed_dt_0.05", "standard", "phi"),     # Courant number, step 13
+])
+def test_unstable_fixed_step_is_stopped(name, preset, field):
+    case = case_path(name + "_" + preset)
+    row = stability_map.run_case(name, preset, case=case)
     print(row)
     assert row["exit"] != 0 and row["class"] == "diverged"
-    assert row["steps"] <= 10
-    assert re.search(r"field \S+: ", row["message"]) and " at (" in \
-        row["message"]
-    written = sorted(d for d in os.listdir(case_path(name))
+    assert row["steps"] <= 20
+    assert re.search(r"field %s: " % field, row["message"])
+    assert re.search(r"cell \d+ at \(\S+ \S+ \S+\)", row["message"])
+    written = sorted(d for d in os.listdir(case)
                      if re.fullmatch(r"[0-9.e+-]+", d))
     assert written == ["0"], written

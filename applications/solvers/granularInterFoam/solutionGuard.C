@@ -130,23 +130,47 @@ void Foam::solutionGuard::check
         }
     }
 
-    // Courant number of the step just taken
-    scalar CoNum = 0;
+    // Courant number of the step just taken, cell by cell, so that the
+    // message can name the cell; a non-finite value counts as the largest
+    label coCell = -1;
+    scalar localCo = 0;
+    scalar coValue = 0;
     if (mesh_.nInternalFaces())
     {
-        const scalarField sumPhi
+        const scalarField cellCo
         (
-            fvc::surfaceSum(mag(phi))().primitiveField()
+            0.5*mesh_.time().deltaTValue()
+           *fvc::surfaceSum(mag(phi))().primitiveField()/mesh_.V().field()
         );
-        CoNum =
-            0.5*gMax(sumPhi/mesh_.V().field())*mesh_.time().deltaTValue();
+        forAll(cellCo, celli)
+        {
+            const scalar co =
+                std::isfinite(cellCo[celli]) ? cellCo[celli] : VGREAT;
+            if (co > localCo)
+            {
+                localCo = co;
+                coCell = celli;
+                coValue = cellCo[celli];
+            }
+        }
     }
 
-    if (!std::isfinite(CoNum) || CoNum > maxCourant_)
+    const scalar CoNum = returnReduce(localCo, maxOp<scalar>());
+
+    if (CoNum > maxCourant_)
     {
-        OStringStream os;
-        os << "Courant number " << CoNum << " > " << maxCourant_;
-        fail(U.name(), -1, os.str());
+        if (coCell >= 0 && localCo == CoNum)
+        {
+            OStringStream os;
+            os << "Courant number " << coValue << " > " << maxCourant_;
+            fail(phi.name(), coCell, os.str());
+        }
+        else
+        {
+            FatalErrorInFunction
+                << "Numerical trouble on another processor at time "
+                << mesh_.time().timeName() << exit(FatalError);
+        }
     }
 }
 
