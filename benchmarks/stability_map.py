@@ -218,7 +218,7 @@ def note(r):
     """The last column: the guard's message, or the mass balance and the
     final range of alpha."""
     if "message" in r:
-        return r["message"]
+        return r["message"].replace("|", "\\|")     # a table cell
     s = "mass balance %.1e" % r.get("mass_balance", float("nan"))
     if r.get("alpha_range"):
         s += ", α in [%.2g, %.6g]" % tuple(r["alpha_range"])
