@@ -132,8 +132,9 @@ def run_ratios():
                                executable="/bin/bash", check=True)
 
 
-def ratio_lines():
-    """Tables of the dip ratios and the Beverloo fit per grid."""
+def ratio_lines(summary):
+    """Tables of the dip ratios, the extensions' effects and the Beverloo
+    fit per grid; SUMMARY holds the series' Richardson fits."""
     from silofoam.sweep import beverloo_fit
     q = {}
     for sweep, (_, values, _) in RATIOS.items():
@@ -155,6 +156,35 @@ def ratio_lines():
             cells.append("—" if v is None else "%.2f" % v if far is None
                          else "%.2f (%.3f)" % (v, v / far))
         lines.append("| %d | %s |" % (N, " | ".join(cells)))
+    ext = [k for k in SERIES if k.startswith("twoOrifice_")]
+    base = {N: measure(level_dir("twoOrifice", N))["Q_hat"]
+            for N in SERIES["twoOrifice"][3]
+            if os.path.exists(os.path.join(level_dir("twoOrifice", N),
+                                           "flowRate.json"))}
+    levels = sorted({N for k in ext for N in SERIES[k][3]} & set(base))
+    lines += ["", "## Grid dependence of each extension's effect (two "
+              "orifices, L = 18.75 d)", "",
+              "Q̂ with the extension / Q̂ of base mu(I) at the same N.", "",
+              "| extension | " + " | ".join("N = %d" % N for N in levels)
+              + " | Q₀ / Q₀ (Richardson limits) |",
+              "|---|" + "---|" * (len(levels) + 1)]
+    fit0 = summary.get("twoOrifice", {}).get("fit")
+    for k in ext:
+        cells = []
+        for N in levels:
+            c = level_dir(k, N)
+            cells.append("%.3f" % (measure(c)["Q_hat"] / base[N])
+                         if os.path.exists(os.path.join(c, "flowRate.json"))
+                         else "—")
+        fit = summary.get(k, {}).get("fit")
+        if fit and fit0:
+            r = fit[0] / fit0[0]
+            cells.append("%.3f ± %.3f" % (r, r * np.hypot(fit[1] / fit[0],
+                                                           fit0[1] / fit0[0])))
+        else:
+            cells.append("—")
+        lines.append("| %s | %s |" % (SERIES[k][4].replace(
+            "two orifices, ", ""), " | ".join(cells)))
     lines += ["", "## Grid dependence of Beverloo's fit (single orifice, "
               "base mu(I))", "",
               "Q̂ = C (W − k)^1.5 fitted over the widths of each grid.", "",
@@ -267,7 +297,7 @@ def table(args):
         if q_exp is not None:
             lines.append("Wall time ∝ N^%.1f (levels N ≥ 96)." % q_exp)
         lines.append("")
-    lines += ratio_lines()
+    lines += ratio_lines(summary)
     with open(os.path.join(ROOT, "docs", "accuracy-table.md"), "w") as f:
         f.write("\n".join(lines))
     os.makedirs(GRID, exist_ok=True)
