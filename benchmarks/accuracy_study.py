@@ -83,6 +83,7 @@ RATIOS = {
                   160: "run/sweeps/grid_beverloo/N160"}),
 }
 DIP_FAR = 28.125        # the reference separation of the dip ratios
+MIN_ORIFICE_CELLS = 6   # narrower orifices stay on the creeping branch
 
 # the coarse preset is N = 96 with maxViscousNo 10; the series runs N = 96
 # with the standard controls (maxViscousNo 5)
@@ -187,18 +188,23 @@ def ratio_lines(summary):
             "two orifices, ", ""), " | ".join(cells)))
     lines += ["", "## Grid dependence of Beverloo's fit (single orifice, "
               "base mu(I))", "",
-              "Q̂ = C (W − k)^1.5 fitted over the widths of each grid.", "",
+              "Q̂ = C (W − k)^1.5 fitted over the widths of each grid "
+              "that are at least %d cells wide." % MIN_ORIFICE_CELLS, "",
               "| N | widths W/d: Q̂ | C | k/d |", "|---|---|---|---|"]
     for N, vals in sorted(RATIOS["beverloo"][1].items()):
         got = [(W, q[("beverloo", N, W)]) for W in vals
                if ("beverloo", N, W) in q]
+        # orifices under MIN_ORIFICE_CELLS cells creep (docs/numerics.md)
+        flowing = [(W, v) for W, v in got
+                   if W / (150.0 / N) >= MIN_ORIFICE_CELLS - 1e-9]
         fit = "| — | — |"
-        if len(got) >= 3:
-            C, dC, k, dk = beverloo_fit(np.array([w for w, _ in got]),
-                                        np.array([v for _, v in got]))
+        if len(flowing) >= 3:
+            C, dC, k, dk = beverloo_fit(np.array([w for w, _ in flowing]),
+                                        np.array([v for _, v in flowing]))
             fit = "| %.3f ± %.3f | %.2f ± %.2f |" % (C, dC, k, dk)
-        lines.append("| %d | %s %s" % (N, ", ".join("%g: %.2f" % g
-                                                     for g in got), fit))
+        lines.append("| %d | %s %s" % (N, ", ".join(
+            "%g: %.2f%s" % (W, v, "" if (W, v) in flowing else
+                            " (creeping, left out)") for W, v in got), fit))
     return lines + [""]
 
 
