@@ -17,6 +17,16 @@ WORK = os.path.join(HERE, "_work")
 MEDIUM = {"mu_s": 0.62, "dmu": 0.48, "I0": 0.6, "d": 1, "etaMax": 1800}
 
 
+def benchmark_module(name):
+    """Import benchmarks/NAME.py (not a package) as a module."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        name, os.path.join(ROOT, "benchmarks", name + ".py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 def pytest_configure(config):
     if shutil.which("granularInterFoam") is None:
         raise pytest.UsageError(

@@ -14,24 +14,20 @@ names the field, the cell and its location and the time, and write no time
 directory: the absurd Delta t = 5 (|U| beyond 10 free-fall speeds after
 step 1) and, on the standard silo, Delta t = 0.05 (viscous number about
 100: the Courant number goes 0.25, 0.48, 4.1, 5.7, then above 10 at step
-13).  The rest of the map (the standard silo
-to t = 8, 17 cases, about 2 hours) is a benchmark, not a test.
+13).  The rest of the map (17 cases on the standard silo to t = 8, about
+45 minutes serial) is a benchmark, not a test.
 """
 
-import importlib.util
 import os
 import re
 
 import numpy as np
 import pytest
 
-from conftest import ROOT, WORK
+from conftest import WORK, benchmark_module
 from silofoam.foamfield import read_internal_scalar
 
-spec = importlib.util.spec_from_file_location(
-    "stability_map", os.path.join(ROOT, "benchmarks", "stability_map.py"))
-stability_map = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(stability_map)
+stability_map = benchmark_module("stability_map")
 
 END = 1.0
 ALPHA_TOL = {"fixed_dt_0.05": 1e-4}     # default 1e-5

@@ -4,18 +4,14 @@ silomesh accepts the geometry, and the extreme orifice widths are 2 cells
 and about 80 % of the silo.  A tutorial change that breaks a map case
 fails here instead of in a two-hour benchmark."""
 
-import importlib.util
 import os
 import re
 
 import pytest
 
-from conftest import ROOT, WORK
+from conftest import WORK, benchmark_module
 
-spec = importlib.util.spec_from_file_location(
-    "stability_map", os.path.join(ROOT, "benchmarks", "stability_map.py"))
-stability_map = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(stability_map)
+stability_map = benchmark_module("stability_map")
 
 
 def entry(case, rel, key):
