@@ -12,7 +12,8 @@ controller's limits, and combinations.  Each run is classified:
                    capped-viscosity branch), fields bounded
   arrested/jammed  finished, Q_hat < 1 % of the base case, fields bounded
   diverged         stopped by the solution guard (non-zero exit); the
-                   step count after the first trouble is reported
+                   row gives the step it stopped at and the guard's
+                   message (field, cell, position, time)
 
     /usr/bin/python3 benchmarks/stability_map.py [--preset standard]
         [--jobs 2] [--only NAME,...] [--table]
