@@ -43,27 +43,27 @@ DILATANCY = {"type": "linear", "phiMax": 0.6, "phiMin": 0.2, "phiG": 0.2,
 # (model set-up, dictionary, entry, allowed range as the message states it,
 #  bad values, optional entry[, texts that replace the generic ones])
 COEFFICIENTS = [
-    ("muI", TP, "mu_s", "[0, inf)", [-0.1], False),
-    ("muI", TP, "dmu", "[0, inf)", [-1], False),
-    ("muI", TP, "I0", "(0, inf)", [0, -0.6], False),
-    ("muI", TP, "d", "(0, inf)", [0, -1], False),
-    ("muI", TP, "etaMax", "(0, inf)", [0, -1800], False),
+    ("muI", TP, "mu_s", "[0, 1e+15]", [-0.1], False),
+    ("muI", TP, "dmu", "[0, 1e+15]", [-1], False),
+    ("muI", TP, "I0", "(0, 1e+15]", [0, -0.6], False),
+    ("muI", TP, "d", "(0, 1e+15]", [0, -1], False),
+    ("muI", TP, "etaMax", "(0, 1e+15]", [0, -1800], False),
     # the phase dictionary is read by OpenFOAM's mixture, which does not
     # reject unknown entries: a misspelled rho is reported missing
-    ("muI", TP, "rho", "(0, inf)", [0, -1], False,
+    ("muI", TP, "rho", "(0, 1e+15]", [0, -1], False,
      {"misspelled": "Missing entry 'rho'"}),
-    ("nonlocal", TP, "A", "[0, inf)", [-0.5], False),
-    ("nonlocal", TP, "xiMax", "(0, inf)", [0, -10], False),
-    ("nonlocal", TP, "etaMax", "(0, inf)", [0], False),
-    ("friction", GP, "F", "[0, inf)", [-0.5], False,
+    ("nonlocal", TP, "A", "[0, 1e+15]", [-0.5], False),
+    ("nonlocal", TP, "xiMax", "(0, 1e+15]", [0, -10], False),
+    ("nonlocal", TP, "etaMax", "(0, 1e+15]", [0], False),
+    ("friction", GP, "F", "[0, 1e+15]", [-0.5], False,
      {"missing": "either 'F' or both 'mu_w' and 'Wd'"}),
-    ("friction", GP, "Ureg", "(0, inf)", [0, -1e-4], True),
-    ("frictionMuW", GP, "mu_w", "[0, inf)", [-0.25], False),
-    ("frictionMuW", GP, "Wd", "(0, inf)", [0, -1], False),
+    ("friction", GP, "Ureg", "(0, 1e+15]", [0, -1e-4], True),
+    ("frictionMuW", GP, "mu_w", "[0, 1e+15]", [-0.25], False),
+    ("frictionMuW", GP, "Wd", "(0, 1e+15]", [0, -1], False),
     ("dilatancy", GP, "phiMax", "(0, 1]", [0, 1.2], False),
     ("dilatancy", GP, "phiMin", "(0, 0.6)", [0, 0.6, 0.7], False),
-    ("dilatancy", GP, "phiG", "[0, inf)", [-0.2], False),
-    ("dilatancy", GP, "relaxation", "(0, inf)", [0, -5], False),
+    ("dilatancy", GP, "phiG", "[0, 1e+15]", [-0.2], False),
+    ("dilatancy", GP, "relaxation", "(0, 1e+15]", [0, -5], False),
 ]
 
 
@@ -187,9 +187,17 @@ def snapshot(case):
 
 
 def copy_prior(prior, case_dir):
+    """The prior run, set to continue to t = 0.3: a case that is not
+    refused would run and write 0.3 (caught by refused())."""
     shutil.rmtree(case_dir)
     shutil.copytree(prior, case_dir)
     os.remove(os.path.join(case_dir, "log.granularInterFoam"))
+    path = os.path.join(case_dir, "system", "controlDict")
+    with open(path) as f:
+        s = f.read()
+    assert "endTime 0.2;" in s
+    with open(path, "w") as f:
+        f.write(s.replace("endTime 0.2;", "endTime 0.3;"))
 
 
 def refused(case_dir, expect, changed=()):
@@ -206,6 +214,7 @@ def refused(case_dir, expect, changed=()):
     touched = [p for p in before if before[p] != after[p]
                and p not in changed]
     assert not touched, "files overwritten: %s" % touched
+    return out
 
 
 @pytest.mark.parametrize("label,model,entry,value,expect", COEFFICIENT_CASES,
@@ -277,3 +286,165 @@ def test_missing_granular_properties(prior_run, case_dir):
     os.remove(os.path.join(case_dir, "constant", GP))
     refused(case_dir, [GP])
 
+
+
+# --- Start-up checks (issue O): time controls, solution controls and
+# initial fields are refused before the first step (startupChecks.H).
+# (label, controlDict entries, texts); each value is set in the prior
+# run's controlDict, which restarts from t = 0.2.
+POSITIVE = "(0, 1e+15]"
+CONTROL_CASES = [
+    ("deltaT=-1", {"deltaT": -1}, ["'deltaT'", "-1", POSITIVE]),
+    ("deltaT=0", {"deltaT": 0}, ["'deltaT'", "= 0", POSITIVE]),
+    ("deltaT=abc", {"deltaT": "abc"}, ["'deltaT'", "'abc', not a number"]),
+    ("endTime_before_start", {"endTime": 0.1},
+     ["'endTime'", "0.1", "not after the start time 0.2", "nothing to do",
+      "(0.2, 1e+15]"]),
+    ("endTime_at_start", {"endTime": 0.2},
+     ["'endTime'", "not after the start time 0.2", "nothing to do"]),
+    ("writeInterval=0", {"writeInterval": 0},
+     ["'writeInterval'", "= 0", POSITIVE]),
+    ("writeInterval=-0.1", {"writeInterval": -0.1},
+     ["'writeInterval'", "-0.1", POSITIVE]),
+    ("purgeWrite=-1", {"purgeWrite": -1},
+     ["'purgeWrite'", "-1", "[0, 1e+15]"]),
+    ("maxCo=0", {"maxCo": 0}, ["'maxCo'", "= 0", POSITIVE]),
+    ("maxCo=-0.5", {"maxCo": -0.5}, ["'maxCo'", "-0.5", POSITIVE]),
+    ("maxCo=1e300", {"maxCo": 1e300}, ["'maxCo'", "1e+300", POSITIVE]),
+    ("maxAlphaCo=-1", {"maxAlphaCo": -1}, ["'maxAlphaCo'", "-1", POSITIVE]),
+    ("maxDeltaT=0", {"maxDeltaT": 0}, ["'maxDeltaT'", "= 0", POSITIVE]),
+    ("maxViscousNo=0", {"maxViscousNo": 0},
+     ["'maxViscousNo'", "= 0", POSITIVE]),
+    ("maxViscousNo=-5", {"maxViscousNo": -5},
+     ["'maxViscousNo'", "-5", POSITIVE]),
+]
+
+
+def set_entries(path, entries):
+    """Replace (or append) top-level 'key value;' lines of a dictionary."""
+    import re
+    with open(path) as f:
+        s = f.read()
+    for key, value in entries.items():
+        line = "%s %s;" % (key, value)
+        s, n = re.subn(r"(?m)^%s\s+[^;\n]*;" % re.escape(key), line, s)
+        if n == 0:
+            s += "\n" + line + "\n"
+    with open(path, "w") as f:
+        f.write(s)
+
+
+@pytest.mark.parametrize("label,entries,expect", CONTROL_CASES,
+                         ids=[c[0] for c in CONTROL_CASES])
+def test_bad_time_control(prior_run, case_dir, label, entries, expect):
+    copy_prior(prior_run, case_dir)
+    set_entries(os.path.join(case_dir, "system", "controlDict"), entries)
+    refused(case_dir, ["system/controlDict"] + expect,
+            changed=("system/controlDict",))
+
+
+# (label, where in fvSolution, entry, value, allowed range)
+SOLUTION_CASES = [
+    ("nOuterCorrectors=0", "PIMPLE", "nOuterCorrectors", 0, "[1, 1000]"),
+    ("nCorrectors=0", "PIMPLE", "nCorrectors", 0, "[1, 1000]"),
+    ("nCorrectors=-1", "PIMPLE", "nCorrectors", -1, "[1, 1000]"),
+    ("nNonOrthogonalCorrectors=-1", "PIMPLE", "nNonOrthogonalCorrectors",
+     -1, "[0, 1000]"),
+    ("nAlphaCorr=0", '"alpha.grains.*"', "nAlphaCorr", 0, "[1, 1000]"),
+    ("nAlphaSubCycles=0", '"alpha.grains.*"', "nAlphaSubCycles", 0,
+     "[1, 1000]"),
+    ("nLimiterIter=0", '"alpha.grains.*"', "nLimiterIter", 0, "[1, 1000]"),
+    ("cAlpha=-1", '"alpha.grains.*"', "cAlpha", -1, "[0, 1e+15]"),
+    ("U-tolerance=-1", '"U.*"', "tolerance", -1, "[0, 1e+15]"),
+    ("p_rgh-relTol=1", "p_rgh", "relTol", 1, "[0, 1)"),
+    ("p_rgh-relTol=-0.01", "p_rgh", "relTol", -0.01, "[0, 1)"),
+    ("pcorr-maxIter=0", '"pcorr.*"', "maxIter", 0, "[1, 1e+15]"),
+]
+
+
+@pytest.mark.parametrize("label,where,entry,value,allowed", SOLUTION_CASES,
+                         ids=[c[0] for c in SOLUTION_CASES])
+def test_bad_solution_control(prior_run, case_dir, label, where, entry,
+                              value, allowed):
+    from solvercase import solution
+    copy_prior(prior_run, case_dir)
+    sol = solution()
+    target = sol["PIMPLE"] if where == "PIMPLE" else sol["solvers"][where]
+    target[entry] = value
+    write_dict(os.path.join(case_dir, "system", "fvSolution"), sol)
+    refused(case_dir, ["system/fvSolution", "'%s'" % entry, "%g" % value,
+                       allowed], changed=("system/fvSolution",))
+
+
+def replace_internal_field(path, text):
+    """Set internalField of an ascii field file to text."""
+    import re
+    with open(path) as f:
+        s = f.read()
+    s2, n = re.subn(r"internalField\s+(uniform[^;]*|nonuniform[^;]*\))\s*;",
+                    "internalField " + text + ";", s, count=1, flags=re.S)
+    assert n == 1, path
+    with open(path, "w") as f:
+        f.write(s2)
+
+
+@pytest.mark.parametrize("value", [1.5, -0.5])
+def test_initial_alpha_out_of_range(prior_run, case_dir, value):
+    copy_prior(prior_run, case_dir)
+    replace_internal_field(os.path.join(case_dir, "0.2", "alpha.grains"),
+                           "uniform %g" % value)
+    out = refused(case_dir, ["0.2/alpha.grains", "of", "cells are outside",
+                             "with %g" % value, "[-0.01, 1.01]"],
+                  changed=("0.2/alpha.grains",))
+    assert "deltaT" not in out, "no time-step advice for a bad initial field"
+
+
+def set_binary_value(case, field, cell, value):
+    """Write the start time's fields in binary (foamFormatConvert) and set
+    one value of field's internalField: ascii files cannot carry a
+    non-finite number (OpenFOAM's reader refuses 'inf'), a binary one, as
+    written by a broken pre-processor, can.  For a vector, the y component
+    is set."""
+    import struct
+    set_entries(os.path.join(case, "system", "controlDict"),
+                {"writeFormat": "binary"})
+    run("foamFormatConvert -time 0.2", case)
+    path = os.path.join(case, "0.2", field)
+    with open(path, "rb") as f:
+        s = bytearray(f.read())
+    i = s.index(b"internalField")
+    kind = b"vector" if s.startswith(b"nonuniform List<vector>", i + 16) \
+        else b"scalar"
+    start = s.index(b"(", i) + 1                    # first byte of the list
+    offset = start + (cell*24 + 8 if kind == b"vector" else cell*8)
+    s[offset:offset + 8] = struct.pack("<d", value)
+    with open(path, "wb") as f:
+        f.write(bytes(s))
+
+
+@pytest.mark.parametrize("field", ["U", "p_rgh", "alpha.grains"])
+def test_initial_field_not_finite(prior_run, case_dir, field):
+    """A non-finite initial value is refused before the first step, with
+    the file, the count and the first cell named."""
+    copy_prior(prior_run, case_dir)
+    set_binary_value(case_dir, field, 17, float("inf"))
+    out = refused(case_dir, ["0.2/" + field, "1 of 300 cells", "not finite",
+                             "the first is cell 17"])
+    assert "Starting time loop" not in out
+
+
+def test_initial_fluidity_not_finite(prior_run, case_dir):
+    """The nonlocal model's g, read from the start time, must be finite."""
+    copy_prior(prior_run, case_dir)
+    tp, _ = model_dicts("nonlocal")
+    write_dict(os.path.join(case_dir, "constant", TP), tp)
+    with open(os.path.join(case_dir, "0.2", "alpha.grains")) as f:
+        s = f.read()
+    s = s.replace("alpha.grains;", "fluidity.grains;", 1)
+    s = s.replace("[0 0 0 0 0 0 0]", "[0 0 -1 0 0 0 0]", 1)
+    with open(os.path.join(case_dir, "0.2", "fluidity.grains"), "w") as f:
+        f.write(s)
+    set_binary_value(case_dir, "fluidity.grains", 5, float("nan"))
+    out = refused(case_dir, ["0.2/fluidity.grains", "not finite",
+                             "the first is cell 5"])
+    assert "Starting time loop" not in out

@@ -10,10 +10,10 @@ from foamcase import run
 from unit.test_rheometer import make_rheometer_case
 
 CASES = [
-    ("muI", dict(MEDIUM, I0=0), ["I0", "(0, inf)"]),
-    ("muI", dict(MEDIUM, etaMax=-1800), ["etaMax", "-1800", "(0, inf)"]),
+    ("muI", dict(MEDIUM, I0=0), ["I0", "(0, 1e+15]"]),
+    ("muI", dict(MEDIUM, etaMax=-1800), ["etaMax", "-1800", "(0, 1e+15]"]),
     ("nonlocalFluidity", dict(MEDIUM, A=-0.5, xiMax=10),
-     ["'A'", "-0.5", "[0, inf)"]),
+     ["'A'", "-0.5", "[0, 1e+15]"]),
     ("nonlocalFluidity", dict(MEDIUM, A=0.5, ximax=10),
      ["Unknown entry 'ximax'"]),
 ]

@@ -17,6 +17,7 @@ volScalarField p_rgh
     ),
     mesh
 );
+fieldChecks::checkFinite(p_rgh);
 
 Info<< "Reading field U\n" << endl;
 volVectorField U
@@ -31,6 +32,7 @@ volVectorField U
     ),
     mesh
 );
+fieldChecks::checkFinite(U);
 
 #include "createPhi.H"
 
@@ -53,6 +55,7 @@ volScalarField p
 );
 
 Info<< "Reading transportProperties\n" << endl;
+startupChecks::checkPhaseFraction(mesh);
 immiscibleIncompressibleTwoPhaseMixture mixture(U, phi);
 
 volScalarField& alpha1(mixture.alpha1());

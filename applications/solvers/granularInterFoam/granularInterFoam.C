@@ -58,6 +58,7 @@ Description
 #include "dilatancyModel.H"
 #include "mediumViscosity.H"
 #include "solutionGuard.H"
+#include "startupChecks.H"
 #include "viscousTransposeTerm.H"
 #include "stopSignals.H"
 #include "IFstream.H"
@@ -77,8 +78,13 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+    startupChecks::checkControlDict
+    (
+        args.rootPath()/args.globalCaseName()/"system"/"controlDict"
+    );
     #include "createTime.H"
     #include "restoreTimeValue.H"
+    startupChecks::checkTimeControls(runTime);
     #include "createDynamicFvMesh.H"
     #include "initContinuityErrs.H"
     #include "createDyMControls.H"
@@ -88,6 +94,10 @@ int main(int argc, char *argv[])
     #include "createUfIfPresent.H"
 
     turbulence->validate();
+
+    // Before the first step, nothing written yet: refuse bad solution
+    // controls (the initial fields are checked as read, createFields.H)
+    startupChecks::checkSolutionControls(mesh, alpha1.name());
 
     const solutionGuard guard(mesh, g, maxCo);
 

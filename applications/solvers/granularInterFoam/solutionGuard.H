@@ -51,9 +51,6 @@ class solutionGuard
         //- Largest admissible Courant number
         scalar maxCourant_;
 
-        //- Admissible over/undershoot of the phase fraction
-        static constexpr scalar alphaTol_ = 0.01;
-
 
     // Private Member Functions
 
@@ -67,6 +64,10 @@ class solutionGuard
 
 
 public:
+
+    //- Admissible over/undershoot of the phase fraction
+    static constexpr scalar alphaTol_ = 0.01;
+
 
     // Constructors
 

@@ -68,9 +68,8 @@ bool Foam::granularEntryChecks::range::contains(scalar val) const
 Foam::string Foam::granularEntryChecks::range::str() const
 {
     OStringStream os;
-    os  << (lowerClosed_ ? "[" : "(") << lower_ << ", ";
-    if (upper_ >= GREAT) os << "inf)";
-    else os << upper_ << (upperClosed_ ? "]" : ")");
+    os  << (lowerClosed_ ? "[" : "(") << lower_ << ", "
+        << upper_ << (upperClosed_ ? "]" : ")");
     return os.str();
 }
 

@@ -62,11 +62,15 @@ public:
         upperClosed_(upperClosed)
     {}
 
-    //- [lo, inf)
-    static range ge(scalar lo) { return range(lo, true, GREAT, true); }
+    //- Upper end of the open-ended ranges: OpenFOAM's GREAT (1e15).  A
+    //  value beyond it is refused, and the message says so: "(0, 1e+15]"
+    static constexpr scalar largest = GREAT;
 
-    //- (lo, inf)
-    static range gt(scalar lo) { return range(lo, false, GREAT, true); }
+    //- [lo, largest]
+    static range ge(scalar lo) { return range(lo, true, largest, true); }
+
+    //- (lo, largest]
+    static range gt(scalar lo) { return range(lo, false, largest, true); }
 
     //- [lo, hi]
     static range closed(scalar lo, scalar hi)
@@ -89,7 +93,7 @@ public:
     //- True if val lies in the interval (NaN never does)
     bool contains(scalar val) const;
 
-    //- e.g. "(0, 1]" or "[0, inf)"
+    //- The interval as enforced, e.g. "(0, 1]" or "[0, 1e+15]"
     string str() const;
 };
 

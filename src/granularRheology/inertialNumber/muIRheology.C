@@ -98,13 +98,13 @@ void Foam::muIRheology::read(const dictionary& coeffs, scalar rho)
     d_ = readScalar(coeffs, "d", range::gt(0));
     etaMax_ = readScalar(coeffs, "etaMax", range::gt(0));
 
-    if (!(rho > 0))
+    if (!granularEntryChecks::range::gt(0).contains(rho))
     {
         FatalIOErrorInFunction(coeffs)
             << "Grain density rho = " << rho << " (the phase's 'rho' entry"
             << " in the dictionary enclosing " << coeffs.name()
             << ") is out of range." << nl
-            << "    allowed range: (0, inf)" << nl
+            << "    allowed range: (0, 1e+15]" << nl
             << exit(FatalIOError);
     }
     rho_ = rho;

@@ -35,11 +35,11 @@ Description
 Usage
     In the coefficient dictionary of the model that owns it:
     \verbatim
-        mu_s    0.62;     // static friction           [0, inf)
-        dmu     0.48;     // friction increase         [0, inf)
-        I0      0.6;      // inertial number scale     (0, inf)
-        d       1;        // grain diameter            (0, inf)
-        etaMax  1800;     // viscosity cap             (0, inf)
+        mu_s    0.62;     // static friction           [0, 1e+15]
+        dmu     0.48;     // friction increase         [0, 1e+15]
+        I0      0.6;      // inertial number scale     (0, 1e+15]
+        d       1;        // grain diameter            (0, 1e+15]
+        etaMax  1800;     // viscosity cap             (0, 1e+15]
     \endverbatim
     The grain density rho is the phase's own 'rho' entry.
 

@@ -58,7 +58,7 @@ Usage
             type    linear;
             phiMax  0.6;        // (0, 1]
             phiMin  0.2;        // (0, phiMax)
-            phiG    0.2;        // [0, inf)
+            phiG    0.2;        // [0, 1e+15]
             relaxation 1;       // tau in inertial times d/sqrt(p/rho), > 0
         }
     \endverbatim

@@ -4,6 +4,7 @@
 
 #include "nonlocalFluidity.H"
 #include "granularCompat.H"
+#include "fieldChecks.H"
 #include "fvm.H"
 #include "wallFvPatch.H"
 #include "zeroGradientFvPatchFields.H"
@@ -59,7 +60,7 @@ void Foam::viscosityModels::nonlocalFluidity::readNonlocal
             << "Entry 'dmu' in dictionary " << dict.name() << " = "
             << rheology_.dMu() << ": the cooperativity length xi divides by"
             << " dmu, so A > 0 needs dmu > 0." << nl
-            << "    allowed range: (0, inf) when A > 0" << nl
+            << "    allowed range: (0, 1e+15] when A > 0" << nl
             << exit(FatalIOError);
     }
 
@@ -316,6 +317,7 @@ Foam::viscosityModels::nonlocalFluidity::nonlocalFluidity
 {
     if (g_.headerOk())
     {
+        fieldChecks::checkFinite(g_);
         Info<< typeName << ": boundary conditions of " << g_.name()
             << " from its field file" << nl;
     }

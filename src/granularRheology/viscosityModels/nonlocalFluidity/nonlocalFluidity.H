@@ -48,8 +48,8 @@ Usage
                 I0          0.6;
                 d           1;
                 etaMax      1800;
-                A           0.5;      // nonlocal amplitude  [0, inf)
-                xiMax       20;       // cap on xi (a length) (0, inf)
+                A           0.5;      // nonlocal amplitude  [0, 1e+15]
+                xiMax       20;       // cap on xi (a length) (0, 1e+15]
                 writeFields false;    // optional: fluidity, fluidityLocal,
                                       // xi, fluidityRatio (g/g_loc)
             }

@@ -45,8 +45,8 @@ Foam::wallFrictionModels::HeleShaw::HeleShaw
             << "Dictionary " << dict.name() << ": give either 'F' or both "
             << "'mu_w' and 'Wd' (F = 2 mu_w/Wd)"
             << (hasF ? ", not both." : ".") << nl
-            << "    allowed: F in [0, inf), or mu_w in [0, inf) and"
-            << " Wd in (0, inf)" << nl
+            << "    allowed: F in [0, 1e+15], or mu_w in [0, 1e+15] and"
+            << " Wd in (0, 1e+15]" << nl
             << exit(FatalIOError);
     }
     if (hasF)

@@ -1,0 +1,199 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+\*---------------------------------------------------------------------------*/
+
+#include "startupChecks.H"
+#include "granularEntryChecks.H"
+#include "fieldChecks.H"
+#include "Time.H"
+#include "IFstream.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+using granularEntryChecks::range;
+
+//- Check an entry of dict if present (or always, if mandatory)
+void checkEntry
+(
+    const dictionary& dict,
+    const word& key,
+    const range& allowed,
+    const bool mandatory = false
+)
+{
+    if (mandatory || dict.found(key, keyType::LITERAL))
+    {
+        granularEntryChecks::readScalar(dict, key, allowed);
+    }
+}
+
+const range counts(range::closed(1, 1000));
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::startupChecks::checkControlDict(const fileName& file)
+{
+    IFstream is(file);
+    if (!is.good())
+    {
+        return;         // Time reports a missing controlDict itself
+    }
+    const dictionary dict(is);
+    const range positive(range::gt(0));
+
+    // Time divides by writeInterval and tests deltaT while it is built:
+    // these are checked on the file, before it
+    checkEntry(dict, "deltaT", positive, true);
+    checkEntry(dict, "writeInterval", positive, true);
+    checkEntry(dict, "purgeWrite", range::ge(0));
+
+    const bool adjust = dict.getOrDefault<bool>("adjustTimeStep", false);
+    checkEntry(dict, "maxCo", positive, adjust);
+    checkEntry(dict, "maxAlphaCo", positive, adjust);
+    checkEntry(dict, "maxDeltaT", positive);
+    checkEntry(dict, "maxViscousNo", positive);
+}
+
+
+void Foam::startupChecks::checkTimeControls(const Time& runTime)
+{
+    const dictionary& dict = runTime.controlDict();
+    const range positive(range::gt(0));
+
+    if (!(runTime.deltaTValue() > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "The time step in force at time " << runTime.timeName()
+            << " is " << runTime.deltaTValue() << " (read from "
+            << runTime.timePath()/"uniform"/"time" << ")." << nl
+            << "    allowed range: " << positive.str().c_str() << nl
+            << exit(FatalIOError);
+    }
+
+    const word stopAt(dict.getOrDefault<word>("stopAt", "endTime"));
+    const scalar endTime = runTime.endTime().value();
+    if (stopAt == "endTime" && !(endTime > runTime.value()))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'endTime' in dictionary " << dict.name() << " = "
+            << endTime << " is not after the start time "
+            << runTime.value() << " (time directory " << runTime.timeName()
+            << "): the run has nothing to do." << nl
+            << "    allowed range: (" << runTime.value() << ", "
+            << range::largest << "]" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::startupChecks::checkSolutionControls
+(
+    const fvMesh& mesh,
+    const word& alphaName
+)
+{
+    const dictionary& solution = mesh.solutionDict();
+
+    const dictionary& pimple = solution.subDict("PIMPLE");
+    checkEntry(pimple, "nOuterCorrectors", counts);
+    checkEntry(pimple, "nCorrectors", counts);
+    checkEntry(pimple, "nNonOrthogonalCorrectors", range::closed(0, 1000));
+
+    const dictionary& alphaControls = mesh.solverDict(alphaName);
+    checkEntry(alphaControls, "nAlphaCorr", counts, true);
+    checkEntry(alphaControls, "nAlphaSubCycles", counts, true);
+    checkEntry(alphaControls, "nLimiterIter", counts);
+    checkEntry(alphaControls, "cAlpha", range::ge(0));
+
+    for (const entry& e : solution.subDict("solvers"))
+    {
+        if (!e.isDict()) continue;
+        const dictionary& solver = e.dict();
+        checkEntry(solver, "tolerance", range::ge(0));
+        checkEntry(solver, "relTol", range(0, true, 1, false));
+        checkEntry(solver, "maxIter", range::ge(1));
+    }
+}
+
+
+void Foam::startupChecks::checkPhaseFraction(const fvMesh& mesh)
+{
+    // The phase fraction alpha.<first phase> as the mixture will read it,
+    // unregistered, so that the mixture's own copy is not disturbed
+    const IOdictionary transportProperties
+    (
+        IOobject
+        (
+            "transportProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    const wordList phases(transportProperties.get<wordList>("phases"));
+    if (phases.size() != 2)
+    {
+        FatalIOErrorInFunction(transportProperties)
+            << "Entry 'phases' in dictionary " << transportProperties.name()
+            << " = " << phases << ": expected two phases (grains air)" << nl
+            << exit(FatalIOError);
+    }
+    const volScalarField alpha
+    (
+        IOobject
+        (
+            IOobject::groupName("alpha", phases[0]),
+            mesh.time().timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh
+    );
+
+    fieldChecks::checkFinite(alpha);
+
+    const scalar lo = -alphaTol, hi = 1 + alphaTol;
+    label nBad = 0, first = -1;
+    forAll(alpha, celli)
+    {
+        if (alpha[celli] < lo || alpha[celli] > hi)
+        {
+            if (first < 0) first = celli;
+            ++nBad;
+        }
+    }
+
+    const label nBadAll = returnReduce(nBad, sumOp<label>());
+    if (nBadAll)
+    {
+        OStringStream where;
+        if (first >= 0)
+        {
+            where << "; the first is cell " << first << " at "
+                << mesh.C()[first] << " with " << alpha[first];
+        }
+        FatalIOErrorInFunction(alpha.objectPath())
+            << "Initial field " << alpha.time().timeName()/alpha.name()
+            << ": " << nBadAll << " of "
+            << returnReduce(alpha.size(), sumOp<label>())
+            << " cells are outside the phase-fraction range"
+            << where.str().c_str() << nl
+            << "    allowed range: [" << lo << ", " << hi << "] ([0, 1]"
+            << " to the tolerance " << alphaTol << " of the solution guard)"
+            << nl << exit(FatalIOError);
+    }
+}
+
+
+// ************************************************************************* //

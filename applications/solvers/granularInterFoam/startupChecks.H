@@ -1,0 +1,103 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+Class
+    Foam::startupChecks
+
+Description
+    Checks granularInterFoam runs before its first time step, so that a bad
+    time control, solution control or initial field is refused with a
+    FatalIOError that names the file, the entry or field, the value and
+    the range actually enforced.  Nothing has been written at that point:
+    existing results stay as they were.
+
+    system/controlDict (OpenFOAM reads these with defaults and no range):
+    - deltaT in (0, 1e+15], and the step actually in force (a restart takes
+      it from <time>/uniform/time) too
+    - with stopAt endTime: endTime after the start time, else the run has
+      nothing to do
+    - writeInterval in (0, 1e+15]; purgeWrite in [0, 1e+15]
+    - maxCo, maxAlphaCo, maxDeltaT in (0, 1e+15] where present (maxCo and
+      maxAlphaCo are mandatory with adjustTimeStep yes), maxViscousNo in
+      (0, 1e+15] where present
+
+    system/fvSolution:
+    - PIMPLE: nOuterCorrectors and nCorrectors in [1, 1000],
+      nNonOrthogonalCorrectors in [0, 1000]
+    - the alpha solver dictionary: nAlphaCorr, nAlphaSubCycles and
+      nLimiterIter in [1, 1000], cAlpha in [0, 1e+15]
+    - every solver dictionary: tolerance in [0, 1e+15], relTol in [0, 1),
+      maxIter, if set, in [1, 1e+15]
+
+    Initial fields (the start time's files):
+    - the phase fraction within [-tol, 1 + tol], tol = the solution
+      guard's 0.01, so that every field a run writes can be restarted from;
+      the message gives the number of cells outside and the first of them
+    - U, p_rgh and, where registered, the fluidity g finite everywhere
+
+Usage
+    \verbatim
+        startupChecks::checkControlDict(args.rootPath()/args.globalCaseName()
+            /"system"/"controlDict");           // before createTime.H
+        startupChecks::checkTimeControls(runTime);
+        startupChecks::checkSolutionControls(mesh, alpha1.name());
+        fieldChecks::checkFinite(U);            // createFields.H, as read
+        startupChecks::checkPhaseFraction(mesh);
+    \endverbatim
+
+SourceFiles
+    startupChecks.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef startupChecks_H
+#define startupChecks_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "solutionGuard.H"
+#include "fieldChecks.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class startupChecks Declaration
+\*---------------------------------------------------------------------------*/
+
+class startupChecks
+{
+public:
+
+    //- Tolerance of the initial phase fraction outside [0, 1]: the
+    //  solution guard's, so that a run can restart from what it wrote
+    static constexpr scalar alphaTol = solutionGuard::alphaTol_;
+
+    //- Entries of system/controlDict, read from the file before Time is
+    //  built (Time divides by writeInterval)
+    static void checkControlDict(const fileName& controlDict);
+
+    //- The start time, endTime and the time step in force
+    static void checkTimeControls(const Time& runTime);
+
+    //- PIMPLE, alpha and linear-solver controls in system/fvSolution
+    static void checkSolutionControls(const fvMesh& mesh, const word& alphaName);
+
+    //- The initial phase fraction alpha.<phase 1> is finite and in
+    //  [-alphaTol, 1 + alphaTol]; read here, before the mixture computes
+    //  with it (its curvature of an inf alpha traps FOAM_SIGFPE first)
+    static void checkPhaseFraction(const fvMesh& mesh);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
