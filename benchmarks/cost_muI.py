@@ -41,7 +41,7 @@ def prepare(case, cells, steps, dt, solver):
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "twoOrifice"),
                     case)
     edit(os.path.join(case, "system", "siloDict"),
-         r"(?m)^cellsAcross\s+\d+;", "cellsAcross %d;" % cells)
+         r"(?m)^preset\s+\w+;", "cellsAcross %d;" % cells)
     cd = os.path.join(case, "system", "controlDict")
     edit(cd, r"(?m)^endTime\s+[^;]+;", "endTime %r;" % (steps * dt))
     edit(cd, r"(?m)^deltaT\s+[^;]+;", "deltaT %r;" % dt)
