@@ -3,6 +3,7 @@
 
     benchmarks/accuracy_study.py run   [--series NAME,...]
     benchmarks/accuracy_study.py table
+    benchmarks/accuracy_study.py run|table --smoke
 
 run: every missing level of every series, as silofoam.sweep cases under
 run/sweeps/grid/<series>/N<N> (a level with flowRate.json is kept).
@@ -15,6 +16,10 @@ Both modes also cover the grid dependence of the answers the sweeps
 compare (RATIOS): the dip, Q_hat(L)/Q_hat(28.125 d), and Beverloo's C and
 k, at N = 96, 128 and 160.  The separations and widths differ per grid
 because the orifice edges must lie on cell faces.
+
+--smoke: one series at N = 32, 48 and 64 to t = 1 (fit over t >= 0.5),
+in benchmarks/_work/smoke_accuracy_study, with the table and plot there
+instead of docs/: checks that the study still runs, in seconds.
 
 Levels run before this script existed are read from where they were run
 (LEGACY).  Wall times are measured with two runs sharing the 2 cores.
@@ -32,6 +37,8 @@ import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 GRID = os.path.join(ROOT, "run", "sweeps", "grid")
+OUT = os.path.join(ROOT, "docs")          # accuracy-table.md, accuracy.png
+SMOKE_FLAGS = []                          # extra sweep flags (--smoke)
 F30 = "0.0333333333333"
 
 # name: (sweep, value, sweep flags, levels N, label)
@@ -137,6 +144,8 @@ def ratio_lines(summary):
     """Tables of the dip ratios, the extensions' effects and the Beverloo
     fit per grid; SUMMARY holds the series' Richardson fits."""
     from silofoam.sweep import beverloo_fit
+    if not RATIOS:                      # --smoke
+        return []
     q = {}
     for sweep, (_, values, _) in RATIOS.items():
         for N, vals in values.items():
@@ -221,7 +230,8 @@ def run(args):
                 continue
             cmd = [sys.executable, "-m", "silofoam.sweep", sweep, "--values",
                    repr(value), "--cells", str(N), "--jobs", "1", "--dir",
-                   os.path.join(GRID, series, "N%d" % N)] + flags
+                   os.path.join(GRID, series, "N%d" % N)] + flags \
+                + SMOKE_FLAGS
             print(" ".join(cmd), flush=True)
             subprocess.run(". %s/etc/bashrc && %s" % (ROOT, " ".join(cmd)),
                            shell=True, executable="/bin/bash", check=True)
@@ -247,8 +257,12 @@ def richardson(dx, q):
     import warnings
     from scipy.optimize import OptimizeWarning, curve_fit
     warnings.simplefilter("ignore", OptimizeWarning)
-    (Q0, c, p), cov = curve_fit(lambda h, Q0, c, p: Q0 - c * h ** p, dx, q,
-                                p0=(q.max() * 1.1, 5.0, 1.0), maxfev=20000)
+    try:
+        (Q0, c, p), cov = curve_fit(lambda h, Q0, c, p: Q0 - c * h ** p, dx,
+                                    q, p0=(q.max() * 1.1, 5.0, 1.0),
+                                    maxfev=20000)
+    except RuntimeError:                # no fit: levels not asymptotic
+        return np.nan, np.nan, np.nan, np.nan
     err = np.sqrt(np.diag(cov))
     return Q0, err[0], p, err[2]
 
@@ -331,7 +345,7 @@ def table(args):
             lines.append("Wall time ∝ N^%.1f (levels N ≥ 96)." % q_exp)
         lines.append("")
     lines += ratio_lines(summary)
-    with open(os.path.join(ROOT, "docs", "accuracy-table.md"), "w") as f:
+    with open(os.path.join(OUT, "accuracy-table.md"), "w") as f:
         f.write("\n".join(lines))
     os.makedirs(GRID, exist_ok=True)
     with open(os.path.join(GRID, "summary.json"), "w") as f:
@@ -369,7 +383,7 @@ def plot(summary):
     ax[1].set_xlabel("wall time [s], serial, 2 runs on 2 cores")
     ax[1].set_ylabel(r"$|\hat Q - \hat Q_0|/\hat Q_0$ (Richardson $Q_0$)")
     fig.tight_layout()
-    fig.savefig(os.path.join(ROOT, "docs", "accuracy.png"), dpi=90)
+    fig.savefig(os.path.join(OUT, "accuracy.png"), dpi=90)
 
 
 def main(argv=None):
@@ -378,9 +392,28 @@ def main(argv=None):
     ap.add_argument("--series", default=None,
                     help="comma-separated series, or 'ratios' for the dip "
                     "and Beverloo grid study only")
+    ap.add_argument("--smoke", action="store_true",
+                    help="tiny series in benchmarks/_work (see above)")
     a = ap.parse_args(argv)
     sys.path.insert(0, os.path.join(ROOT, "python"))
+    if a.smoke:
+        smoke()
+        a.series = None
     return run(a) if a.mode == "run" else table(a)
+
+
+def smoke():
+    """Point the study at a tiny series of its own (--smoke)."""
+    global GRID, OUT
+    GRID = os.path.join(ROOT, "benchmarks", "_work", "smoke_accuracy_study")
+    OUT = GRID
+    os.makedirs(OUT, exist_ok=True)
+    SMOKE_FLAGS[:] = ["--end-time", "1", "--skip", "0.5"]
+    sweep, value, _, _, label = SERIES["twoOrifice"]
+    SERIES.clear()
+    SERIES["twoOrifice"] = (sweep, value, [], [32, 48, 64], label)
+    LEGACY.clear()
+    RATIOS.clear()
 
 
 if __name__ == "__main__":

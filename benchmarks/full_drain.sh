@@ -4,6 +4,8 @@
 # jammed, with no intervention, and its grain mass balance must close.
 #
 #   benchmarks/full_drain.sh [PRESET [TUTORIAL [QSTOP]]]
+#   benchmarks/full_drain.sh --smoke   (32 cells to t = 0.5 in
+#                                       benchmarks/_work: does it run?)
 #     PRESET    coarse (default) | standard | fine
 #     TUTORIAL  twoOrifice (default) | singleOrifice
 #     QSTOP     the run stops once every outlet's grain flux is below QSTOP
@@ -19,12 +21,18 @@
 set -e
 cd "$(dirname "$0")/.."
 . etc/bashrc
-P=${1:-coarse}; T=${2:-twoOrifice}; QSTOP=${3:-1}
-C=run/drain/${T}_$P
-rm -rf "$C"; mkdir -p run/drain; cp -r tutorials/silo/$T "$C"
+if [ "${1:-}" = "--smoke" ]; then
+    P=smoke T=twoOrifice QSTOP=1 C=benchmarks/_work/smoke_full_drain
+    resolution="cellsAcross 32;" endTime=0.5 writeInterval=0.25 tStart=0.2
+else
+    P=${1:-coarse}; T=${2:-twoOrifice}; QSTOP=${3:-1}; C=run/drain/${T}_$P
+    resolution="preset          $P;" endTime=3000 writeInterval=50 tStart=20
+fi
+rm -rf "$C"; mkdir -p "$(dirname "$C")"; cp -r tutorials/silo/$T "$C"
 cd "$C"
-sed -i "s/^preset .*/preset          $P;/" system/siloDict
-sed -i 's/^endTime .*/endTime         3000;/; s/^writeInterval .*/writeInterval   50;/' \
+sed -i "s/^preset .*/$resolution/" system/siloDict
+grep -q "^$resolution" system/siloDict
+sed -i "s/^endTime .*/endTime         $endTime;/; s/^writeInterval .*/writeInterval   $writeInterval;/" \
     system/controlDict
 # one minMax condition per outlet flux function object, all in one group:
 # the run ends when every outlet has (almost) stopped
@@ -43,7 +51,7 @@ for fo in $(sed -n 's/^    \(outlet[A-Za-z]*Flux\)$/\1/p' system/controlDict); d
         }"
 done
 [ -n "$conditions" ] || { echo "full_drain.sh: no outlet flux function objects in $T" >&2; exit 1; }
-/usr/bin/python3 - "$conditions" <<'PY'
+/usr/bin/python3 - "$conditions" "$tStart" <<'PY'
 import sys
 s = open("system/controlDict").read()
 i = s.rindex("}")           # end of the functions dictionary
@@ -52,12 +60,12 @@ s = s[:i] + """
     {
         type            runTimeControl;
         libs            ("libutilityFunctionObjects.so");
-        timeStart       20;
+        timeStart       %s;
         conditions
         {%s
         }
     }
-""" % sys.argv[1] + s[i:]
+""" % (sys.argv[2], sys.argv[1]) + s[i:]
 open("system/controlDict", "w").write(s)
 PY
 /usr/bin/python3 -m silofoam.silomesh . > log.silomesh
@@ -65,7 +73,7 @@ blockMesh > log.blockMesh; cp -r 0.orig 0; setFields > log.setFields
 t0=$(date +%s)
 granularInterFoam > log.granularInterFoam 2>&1
 wall=$(( $(date +%s) - t0 ))
-/usr/bin/python3 - "$wall" <<'PY'
+/usr/bin/python3 - "$wall" "$P" <<'PY'
 import glob, json, os, sys
 import numpy as np
 from silofoam import flowrate
@@ -77,7 +85,7 @@ log = open("log.granularInterFoam").read()
 stopped = "condition satisfied" in log
 left = float(V[-1] / V[0])
 out = {
-    "preset": open("system/siloDict").read().split("preset")[1].split(";")[0].strip(),
+    "preset": sys.argv[2],
     "end_time": float(t[-1]),
     "stopped_by": "outflow below QSTOP (runTimeControl)" if stopped
                   else "endTime ceiling",

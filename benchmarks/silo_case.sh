@@ -5,25 +5,37 @@
 #
 #   benchmarks/silo_case.sh NAME N endTime etaMax maxViscousNo fillHeight
 #   e.g. benchmarks/silo_case.sh dt5 128 16 1800 5 140
+#   benchmarks/silo_case.sh --smoke      (32 cells to t = 1: does it run?)
 #
 # Works in benchmarks/_work/NAME; prints the wall time and siloFlowRate's
-# Q_hat over t >= 8.
+# Q_hat over t >= 8 (t >= endTime/2 when endTime < 16).  Every edit must
+# match: a tutorial changed since fails loudly.
 #------------------------------------------------------------------------------
 set -e
 root="$(cd "$(dirname "$0")/.." && pwd -P)"
 . "$root/etc/bashrc"
-[ $# -eq 6 ] || { sed -n 5,7p "$0"; exit 2; }
+[ "${1:-}" = "--smoke" ] && set -- smoke_silo_case 32 1 1800 5 140
+[ $# -eq 6 ] || { sed -n 5,8p "$0"; exit 2; }
 name=$1 N=$2 tEnd=$3 etaMax=$4 visc=$5 fill=$6
 case="$root/benchmarks/_work/$name"
 rm -rf "$case"; mkdir -p "$(dirname "$case")"
 cp -r "$root/tutorials/silo/twoOrifice" "$case"; cd "$case"
-sed -i "s/^cellsAcross .*/cellsAcross $N;/; s/^fillHeight .*/fillHeight $fill;/" system/siloDict
-sed -i "s/^endTime .*/endTime $tEnd;/; s/^writeInterval .*/writeInterval $tEnd;/; s/^maxViscousNo .*/maxViscousNo $visc;/" system/controlDict
-sed -i "s/^\( *etaMax *\)[0-9.e+-]*;/\1$etaMax;/" constant/transportProperties
-grep -q "etaMax *$etaMax;" constant/transportProperties
+# set KEY VALUE FILE: replace the entry 'KEY ...;' of FILE, which must exist
+set_entry() {
+    grep -q "^ *$1 " "$3" || { echo "silo_case.sh: no entry $1 in $3" >&2; exit 1; }
+    sed -i "s/^\( *\)$1 [^;]*;/\1$1 $2;/" "$3"
+}
+sed -i "s/^preset .*/cellsAcross $N;/" system/siloDict
+set_entry cellsAcross "$N" system/siloDict
+set_entry fillHeight "$fill" system/siloDict
+set_entry endTime "$tEnd" system/controlDict
+set_entry writeInterval "$tEnd" system/controlDict
+set_entry etaMax "$etaMax" constant/transportProperties
 /usr/bin/python3 -m silofoam.silomesh . > log.silomesh
+set_entry maxViscousNo "$visc" system/presetControls   # written by silomesh
 blockMesh > log.blockMesh; cp -r 0.orig 0; setFields > log.setFields
 start=$(date +%s)
 granularInterFoam > log.granularInterFoam 2>&1
 echo "$name: wall $(( $(date +%s) - start )) s"
-siloFlowRate . --skip 8 | head -2
+skip=$(/usr/bin/python3 -c "print(min(8.0, $tEnd/2))")
+siloFlowRate . --skip "$skip" | head -2

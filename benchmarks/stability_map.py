@@ -17,10 +17,14 @@ controller's limits, and combinations.  Each run is classified:
 
     /usr/bin/python3 benchmarks/stability_map.py [--preset standard]
         [--jobs 2] [--only NAME,...] [--table]
+    /usr/bin/python3 benchmarks/stability_map.py --smoke
 
 writes benchmarks/_work/stability[_standard]/<name>/ (each with row.json,
 so that separate processes may run different cases) and
-docs/stability-table[-standard].md.
+docs/stability-table[-standard].md.  --smoke runs the base case and the
+absurd fixed step (stopped by the guard) on a 32-cell silo, the base to
+t = 0.1 (the table in its work
+folder, not docs/): a check that the map still runs, in seconds.
 """
 
 import argparse
@@ -43,6 +47,7 @@ from silofoam.foamfield import read_internal_scalar  # noqa: E402
 PRESETS = {
     "coarse": ("stability", "stability-table.md", 96),
     "standard": ("stability_standard", "stability-table-standard.md", 128),
+    "smoke": ("smoke_stability", None, 32),
 }
 SILO_WIDTH = 150.0      # the tutorials' siloWidth in d
 
@@ -133,7 +138,8 @@ def prepare_case(name, preset, case, end=None):
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", tutorial), case)
     edit(case, "system/siloDict", r"(?m)^preset\s+\w+;",
-         "preset %s;" % preset)
+         "cellsAcross %d;" % cells if preset == "smoke"
+         else "preset %s;" % preset)
     edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;",
          "endTime %r;" % end)
     edit(case, "system/controlDict", r"(?m)^writeFormat\s+\w+;",
@@ -250,12 +256,17 @@ def stored_rows(work):
 
 def main(argv=None):
     ap = argparse.ArgumentParser()
-    ap.add_argument("--preset", choices=sorted(PRESETS), default="coarse")
+    ap.add_argument("--preset", choices=sorted(set(PRESETS) - {"smoke"}),
+                    default="coarse")
+    ap.add_argument("--smoke", action="store_true")
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--only", default=None)
     ap.add_argument("--table", action="store_true",
                     help="only rewrite the table from the stored rows")
     a = ap.parse_args(argv)
+    ends = {}               # end time per case; the map's by default
+    if a.smoke:             # the guard stops fixed_dt_5 at its first step
+        a.preset, a.only, ends = "smoke", "base,fixed_dt_5", {"base": 0.1}
     names = a.only.split(",") if a.only else list(CASES)
     unknown = [n for n in names if n not in CASES]
     if unknown:
@@ -263,17 +274,21 @@ def main(argv=None):
                  % (", ".join(unknown), ", ".join(CASES)))
     work_name, table, _ = PRESETS[a.preset]
     work = os.path.join(ROOT, "benchmarks", "_work", work_name)
+    if a.smoke:
+        shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work, exist_ok=True)
+    table = os.path.join(work, "stability-table.md") if table is None \
+        else os.path.join(ROOT, "docs", table)
 
     def finish():
-        write_table(classify(stored_rows(work)),
-                    os.path.join(ROOT, "docs", table))
+        write_table(classify(stored_rows(work)), table)
 
     if a.table:
         finish()
         return 0
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        for r in pool.map(lambda n: run_case(n, a.preset), names):
+        for r in pool.map(lambda n: run_case(n, a.preset, end=ends.get(n)),
+                          names):
             print(json.dumps(r), flush=True)
             finish()          # the table is kept up to date as cases finish
     return 0

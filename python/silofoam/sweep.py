@@ -132,9 +132,10 @@ def _set_block(path, name, body):
     with open(path, "w") as f:
         f.write(s2)
 
-def case_script(case, np_, flowing_start=None, end_time=None):
+def case_script(case, np_, flowing_start=None, end_time=None, skip=None):
     solve = "granularInterFoam > %s 2>&1"
     decompose = ""
+    fixed_skip = skip
     skip = case_skip
     if np_ > 1:
         _edit(os.path.join(case, "system", "decomposeParDict"),
@@ -153,6 +154,8 @@ def case_script(case, np_, flowing_start=None, end_time=None):
                + solve % "log.granularInterFoam.start"
                + "; cp constant/swept/* constant; "
                + set_end % end_time + solve % "log.granularInterFoam")
+    if fixed_skip is not None:
+        skip = fixed_skip
     return ("set -e; . %s/etc/bashrc; cd %s; "
             "/usr/bin/python3 -m silofoam.silomesh . > log.silomesh 2>&1; "
             "blockMesh > log.blockMesh 2>&1; rm -rf 0; cp -r 0.orig 0; "
@@ -164,9 +167,10 @@ def case_script(case, np_, flowing_start=None, end_time=None):
 case_skip = 8.0
 
 
-def run_case(case, np_, flowing_start=None, end_time=None):
+def run_case(case, np_, flowing_start=None, end_time=None, skip=None):
     t0 = time.time()
-    proc = subprocess.run(case_script(case, np_, flowing_start, end_time),
+    proc = subprocess.run(case_script(case, np_, flowing_start, end_time,
+                                      skip),
                           shell=True,
                           executable="/bin/bash")
     return proc.returncode, time.time() - t0
@@ -205,6 +209,9 @@ def main(argv=None):
     ap.add_argument("--cells", type=int, default=None,
                     help="cells across the silo instead of a preset")
     ap.add_argument("--end-time", type=float, default=16.0)
+    ap.add_argument("--skip", type=float, default=None, metavar="T",
+                    help="fit the flow rate over t >= T (default 8, or "
+                    "the flowing start + 4)")
     ap.add_argument("--flowing-start", type=float, default=None,
                     metavar="T", help="run the tutorial's flowing model to "
                     "t = T first, then the swept settings (fit t >= T + 4)")
@@ -233,6 +240,9 @@ def main(argv=None):
         name += "_A%g" % a.nonlocal_A
     if a.xi_max is not None:
         name += "_xiMax%g" % a.xi_max
+    if a.skip is not None and not 0 <= a.skip < a.end_time:
+        ap.error("--skip %g: must lie in [0, end time = %g)"
+                 % (a.skip, a.end_time))
     if a.flowing_start is not None:
         if not 0 < a.flowing_start <= a.end_time - 4:
             ap.error("--flowing-start %g: must lie in (0, end time - 4 = %g]"
@@ -258,7 +268,7 @@ def main(argv=None):
                     % (len(cases) - 1, a.np_, name,
                        " ".join(c for _, c in cases),
                        case_script("$case", 1, a.flowing_start,
-                                   a.end_time).replace("cd $case",
+                                   a.end_time, a.skip).replace("cd $case",
                                                        'cd "$case"')))
         print("wrote %s (sbatch %s)" % (path, path))
         return 0
@@ -270,7 +280,7 @@ def main(argv=None):
     failed = []
     with cf.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         futs = {pool.submit(run_case, c, a.np_, a.flowing_start,
-                            a.end_time): (v, c) for v, c in todo}
+                            a.end_time, a.skip): (v, c) for v, c in todo}
         done = 0
         for fut in cf.as_completed(futs):
             v, c = futs[fut]

@@ -302,6 +302,8 @@ CONTROL_CASES = [
       "(0.2, 1e+15]"]),
     ("endTime_at_start", {"endTime": 0.2},
      ["'endTime'", "not after the start time 0.2", "nothing to do"]),
+    ("fixed_step_past_endTime", {"adjustTimeStep": "no", "deltaT": 0.5},
+     ["'endTime'", "0.3", "less than half a time step", "nothing to do"]),
     ("writeInterval=0", {"writeInterval": 0},
      ["'writeInterval'", "= 0", POSITIVE]),
     ("writeInterval=-0.1", {"writeInterval": -0.1},

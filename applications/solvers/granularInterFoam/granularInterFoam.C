@@ -131,6 +131,8 @@ int main(int argc, char *argv[])
         }
     }
 
+    startupChecks::checkFirstStep(runTime);
+
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
     Info<< "\nStarting time loop\n" << endl;
 

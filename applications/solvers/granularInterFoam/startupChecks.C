@@ -93,6 +93,28 @@ void Foam::startupChecks::checkTimeControls(const Time& runTime)
 }
 
 
+void Foam::startupChecks::checkFirstStep(const Time& runTime)
+{
+    const dictionary& dict = runTime.controlDict();
+    const word stopAt(dict.getOrDefault<word>("stopAt", "endTime"));
+    const scalar endTime = runTime.endTime().value();
+    const scalar deltaT = runTime.deltaTValue();
+
+    // Time::run() takes a step only while t < endTime - deltaT/2
+    if (stopAt == "endTime" && !(runTime.value() < endTime - 0.5*deltaT))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'endTime' in dictionary " << dict.name() << " = "
+            << endTime << " lies less than half a time step (deltaT = "
+            << deltaT << ") after the start time " << runTime.value()
+            << ": the run has nothing to do." << nl
+            << "    allowed: endTime > " << runTime.value() + 0.5*deltaT
+            << ", or a smaller deltaT" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
 void Foam::startupChecks::checkSolutionControls
 (
     const fvMesh& mesh,

@@ -14,8 +14,8 @@ Description
     system/controlDict (OpenFOAM reads these with defaults and no range):
     - deltaT in (0, 1e+15], and the step actually in force (a restart takes
       it from <time>/uniform/time) too
-    - with stopAt endTime: endTime after the start time, else the run has
-      nothing to do
+    - with stopAt endTime: endTime after the start time, and by at least
+      half the initial time step, else the run has nothing to do
     - writeInterval in (0, 1e+15]; purgeWrite in [0, 1e+15]
     - maxCo, maxAlphaCo, maxDeltaT in (0, 1e+15] where present (maxCo and
       maxAlphaCo are mandatory with adjustTimeStep yes), maxViscousNo in
@@ -41,6 +41,7 @@ Usage
             /"system"/"controlDict");           // before createTime.H
         startupChecks::checkTimeControls(runTime);
         startupChecks::checkSolutionControls(mesh, alpha1.name());
+        startupChecks::checkFirstStep(runTime);  // after setInitialDeltaT.H
         fieldChecks::checkFinite(U);            // createFields.H, as read
         startupChecks::checkPhaseFraction(mesh);
     \endverbatim
@@ -81,6 +82,10 @@ public:
 
     //- The start time, endTime and the time step in force
     static void checkTimeControls(const Time& runTime);
+
+    //- The first time step fits before endTime (Time::run() would return
+    //  at once): call it once the initial step is set
+    static void checkFirstStep(const Time& runTime);
 
     //- PIMPLE, alpha and linear-solver controls in system/fvSolution
     static void checkSolutionControls(const fvMesh& mesh, const word& alphaName);
