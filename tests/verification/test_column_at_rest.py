@@ -32,7 +32,8 @@ NX, NY = 10, 30
 END = 20.0
 
 
-def make_column(path, coeffs=None, granular=None):
+def make_column(path, coeffs=None, granular=None, pimple_extra=None,
+                end=END):
     patches = {
         "walls": ("wall", ["xmin", "xmax", "ymin"], {}),
         "atmosphere": ("patch", ["ymax"], {}),
@@ -41,8 +42,9 @@ def make_column(path, coeffs=None, granular=None):
     write_dict(os.path.join(path, "system", "blockMeshDict"),
                block_box(NX, NY, 1, WIDTH, HEIGHT, 1.0, patches))
     write_dict(os.path.join(path, "system", "controlDict"),
-               control(END, 1e-3, END, 0.05))
-    write_common(path, (0.0, -1.0, 0.0), coeffs=coeffs, granular=granular)
+               control(end, 1e-3, end, 0.05))
+    write_common(path, (0.0, -1.0, 0.0), coeffs=coeffs, granular=granular,
+                 pimple_extra=pimple_extra)
     empty = {"type": "empty"}
     fill_fields(
         path, FILL, WIDTH,
@@ -60,8 +62,8 @@ def make_column(path, coeffs=None, granular=None):
          "frontAndBack": empty})
 
 
-def run_column(case_dir, granular=None):
-    make_column(case_dir, granular=granular)
+def run_column(case_dir, granular=None, pimple_extra=None):
+    make_column(case_dir, granular=granular, pimple_extra=pimple_extra)
     run("granularInterFoam", case_dir, log="log.granularInterFoam")
     t = latest_time(case_dir)
     assert abs(float(t) - END) < 1e-6

@@ -59,6 +59,7 @@ Description
 #include "mediumViscosity.H"
 #include "solutionGuard.H"
 #include "startupChecks.H"
+#include "outerIterationMonitor.H"
 #include "viscousTransposeTerm.H"
 #include "stopSignals.H"
 #include "IFstream.H"
@@ -100,6 +101,15 @@ int main(int argc, char *argv[])
     startupChecks::checkSolutionControls(mesh, alpha1.name());
 
     const solutionGuard guard(mesh, g, maxCo);
+
+    // Converged time steps (PIMPLE nOuterCorrectors > 1): the change of
+    // the grain viscosity between outer iterations, logged per step
+    outerIterationMonitor outerMonitor
+    (
+        pimple,
+        alpha1,
+        mesh.lookupObject<volScalarField>("nu1")
+    );
 
     #include "checkTimeControls.H"
 
@@ -150,6 +160,14 @@ int main(int argc, char *argv[])
             #include "alphaCourantNo.H"
             #include "viscousNo.H"
             #include "setDeltaT.H"
+
+            // A step whose outer iterations did not converge: half the step
+            if (outerMonitor.failed())
+            {
+                runTime.setDeltaT(0.5*runTime.deltaTValue(), false);
+                Info<< "deltaT halved to " << runTime.deltaTValue()
+                    << " (outer iterations not converged)" << endl;
+            }
         }
 
         ++runTime;
@@ -159,6 +177,8 @@ int main(int argc, char *argv[])
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
         {
+            outerMonitor.storeViscosity();
+
             if (pimple.firstIter() || moveMeshOuterCorrectors)
             {
                 mesh.update();
@@ -202,6 +222,7 @@ int main(int argc, char *argv[])
             #include "alphaEqnSubCycle.H"
 
             mixture.correct();
+            outerMonitor.recordViscosityChange();
 
             // Packing fraction phi(I) of the dilatancy model (pEqn.H)
             if (dilatancy->active())
@@ -227,6 +248,8 @@ int main(int argc, char *argv[])
                 turbulence->correct();
             }
         }
+
+        outerMonitor.endStep(pimple);
 
         // Stop before writing anything non-finite or exploding
         guard.check(U, phi, p_rgh, alpha1);

@@ -10,16 +10,39 @@
         rAU = 1.0/UEqn.A();
     }
 
+    // SIMPLEC (PIMPLE { consistent yes; }): the pressure and the face
+    // forces act through rAtU = 1/(A - H1), about dt/rho where the viscous
+    // part dominates A, instead of 1/A, which vanishes as nu dt/dx^2 grows
+    // (docs/numerics.md).  HbyA takes the difference at the current p_rgh:
+    //   U = HbyA + rAU (F - grad p) = HbyA' + rAtU (F - grad p)
+    // and the time-derivative flux correction (ddtCorr) uses rAtU too, so
+    // that its weight rho rAtU/dt stays near 1 at any viscous number.
+    tmp<volScalarField> rAtU(rAU());
+    if (pimple.consistent())
+    {
+        rAtU = 1.0/(1.0/rAU() - UEqn.H1());
+    }
+
     volVectorField HbyA(constrainHbyA(rAU()*UEqn.H(), U, p_rgh));
     surfaceScalarField phiHbyA
     (
         "phiHbyA",
         fvc::flux(HbyA)
-      + MRF.zeroFilter(fvc::interpolate(rho*rAU())*fvc::ddtCorr(U, phi, Uf))
+      + MRF.zeroFilter(fvc::interpolate(rho*rAtU())*fvc::ddtCorr(U, phi, Uf))
     );
     MRF.makeRelative(phiHbyA);
 
-    const surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU()));
+    if (pimple.consistent())
+    {
+        const surfaceScalarField drivingFlux
+        (
+            fvc::snGrad(p_rgh)*mesh.magSf() - faceForceFlux
+        );
+        phiHbyA += fvc::interpolate(rAtU() - rAU())*drivingFlux;
+        HbyA -= (rAU() - rAtU())*fvc::reconstruct(drivingFlux);
+    }
+
+    const surfaceScalarField rAUf("rAUf", fvc::interpolate(rAtU()));
 
     if (p_rgh.needReference())
     {
@@ -60,7 +83,7 @@
 
             p_rgh.relax();
 
-            U = HbyA + rAU()*fvc::reconstruct((phig - p_rghEqn.flux())/rAUf);
+            U = HbyA + rAtU()*fvc::reconstruct((phig - p_rghEqn.flux())/rAUf);
             U.correctBoundaryConditions();
             fvOptions.correct(U);
         }

@@ -1,0 +1,156 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+\*---------------------------------------------------------------------------*/
+
+#include "outerIterationMonitor.H"
+#include "SolverPerformance.H"
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+Foam::scalar Foam::outerIterationMonitor::lastResidual
+(
+    const word& fieldName
+) const
+{
+    const dictionary& perf = mesh_.solverPerformanceDict();
+    const entry* e = perf.findEntry(fieldName, keyType::LITERAL);
+    if (!e)
+    {
+        return -1;
+    }
+    if (mesh_.foundObject<volVectorField>(fieldName))
+    {
+        const List<SolverPerformance<vector>> sp(e->stream());
+        return cmptMax(sp.last().initialResidual());
+    }
+    const List<SolverPerformance<scalar>> sp(e->stream());
+    return sp.last().initialResidual();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::outerIterationMonitor::outerIterationMonitor
+(
+    const pimpleControl& pimple,
+    const volScalarField& alpha,
+    const volScalarField& nu
+)
+:
+    mesh_(alpha.mesh()),
+    alpha_(alpha),
+    nu_(nu),
+    active_(pimple.nCorrPIMPLE() > 1),
+    maxIter_(pimple.nCorrPIMPLE()),
+    nuPrev_(),
+    nIter_(0),
+    etaChange_(0),
+    failed_(false),
+    nFailedInARow_(0)
+{
+    if (active_)
+    {
+        Info<< "outerIterationMonitor: up to " << maxIter_
+            << " outer iterations per step; the change of " << nu_.name()
+            << " between them is its residual" << nl << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::outerIterationMonitor::storeViscosity()
+{
+    if (active_)
+    {
+        nuPrev_ = nu_.primitiveField();
+    }
+}
+
+
+void Foam::outerIterationMonitor::recordViscosityChange()
+{
+    if (!active_)
+    {
+        return;
+    }
+    ++nIter_;
+
+    const scalarField& nu = nu_.primitiveField();
+    const scalarField& a = alpha_.primitiveField();
+    scalar change = 0, scale = SMALL;
+    forAll(nu, celli)
+    {
+        if (a[celli] > 0.5)
+        {
+            change = max(change, mag(nu[celli] - nuPrev_[celli]));
+            scale = max(scale, nu[celli]);
+        }
+    }
+    reduce(change, maxOp<scalar>());
+    reduce(scale, maxOp<scalar>());
+    etaChange_ = change/scale;
+
+    // The first outer iteration compares with the previous step's eta
+    SolverPerformance<scalar> sp("outerIterationMonitor", nu_.name());
+    sp.initialResidual() = etaChange_;
+    sp.finalResidual() = etaChange_;
+    mesh_.setSolverPerformance(nu_.name(), sp);
+}
+
+
+bool Foam::outerIterationMonitor::endStep(const pimpleControl& pimple)
+{
+    failed_ = false;
+    if (!active_)
+    {
+        return false;
+    }
+
+    const scalar resU = lastResidual("U");
+    const scalar resP = lastResidual("p_rgh");
+
+    // Criteria from PIMPLE residualControl (tolerance only)
+    const dictionary& control = pimple.dict().subOrEmptyDict("residualControl");
+    bool met = true;
+    for (const entry& e : control)
+    {
+        if (!e.isDict()) continue;
+        const scalar tol = e.dict().getOrDefault<scalar>("tolerance", 0);
+        const word& field = e.keyword();
+        const scalar res = (field == nu_.name()) ? etaChange_ : lastResidual(field);
+        if (res > tol)
+        {
+            met = false;
+        }
+    }
+    failed_ = (nIter_ >= maxIter_) && !met;
+    nFailedInARow_ = failed_ ? nFailedInARow_ + 1 : 0;
+
+    Info<< "Outer iterations: " << nIter_ << " of " << maxIter_
+        << ", residuals U " << resU << ", p_rgh " << resP
+        << ", eta change " << etaChange_
+        << (failed_ ? "  NOT CONVERGED: the next deltaT is halved" : "")
+        << endl;
+
+    if (nFailedInARow_ >= maxFailures_)
+    {
+        FatalErrorInFunction
+            << "Outer iterations did not converge in " << nFailedInARow_
+            << " time steps in a row (deltaT halved each time, now "
+            << mesh_.time().deltaTValue() << ") at time "
+            << mesh_.time().timeName() << ":" << nl
+            << "    last residuals U " << resU << ", p_rgh " << resP
+            << ", eta change " << etaChange_ << "; criteria in "
+            << pimple.dict().name() << "/residualControl" << nl
+            << "    The run is stopped; the last written time is intact."
+            << " Raise nOuterCorrectors or loosen residualControl." << nl
+            << exit(FatalError);
+    }
+
+    nIter_ = 0;
+    return failed_;
+}
+
+
+// ************************************************************************* //

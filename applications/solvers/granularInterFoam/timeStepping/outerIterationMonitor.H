@@ -1,0 +1,142 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+Class
+    Foam::outerIterationMonitor
+
+Description
+    Convergence of the outer (PIMPLE) iterations of a time step in the
+    converged time-stepping mode (docs/numerics.md, "Converged steps").
+
+    Each outer iteration re-evaluates eta(p, gammaDot), the transpose term
+    and the extensions.  The monitor measures the change of the grain
+    viscosity between outer iterations,
+
+        dEta = max over grain cells (alpha > 0.5) |nu_k - nu_(k-1)|/max(nu_k)
+
+    and registers it as the "initial residual" of the grain viscosity field
+    (nu1), so that PIMPLE's own residualControl stops the iterations when
+    the momentum, pressure and viscosity criteria all hold:
+
+    \verbatim
+        PIMPLE
+        {
+            consistent          yes;    // SIMPLEC: rAtU = 1/(A - H1)
+            nOuterCorrectors    10;     // the limit per step
+            residualControl
+            {
+                U       { tolerance 1e-3; relTol 0; }
+                p_rgh   { tolerance 1e-3; relTol 0; }
+                nu1     { tolerance 1e-2; relTol 0; }   // dEta above
+            }
+        }
+    \endverbatim
+
+    Every step ends with one line: the outer iterations used, the last
+    initial residuals of U and p_rgh and dEta.  A step that used the whole
+    limit without meeting the criteria is reported, and the next step's
+    deltaT is halved (granularInterFoam.C).  After maxFailures (10) such
+    steps in a row the run stops with the residuals named: it never creeps
+    on at a vanishing deltaT.  With nOuterCorrectors 1 the monitor is
+    inactive and costs nothing.
+
+SourceFiles
+    outerIterationMonitor.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef outerIterationMonitor_H
+#define outerIterationMonitor_H
+
+#include "volFields.H"
+#include "pimpleControl.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class outerIterationMonitor Declaration
+\*---------------------------------------------------------------------------*/
+
+class outerIterationMonitor
+{
+    // Private Data
+
+        const fvMesh& mesh_;
+
+        //- The grain phase fraction and viscosity
+        const volScalarField& alpha_;
+        const volScalarField& nu_;
+
+        //- More than one outer iteration per step
+        bool active_;
+
+        //- The limit of outer iterations per step
+        label maxIter_;
+
+        //- Viscosity of the previous outer iteration
+        scalarField nuPrev_;
+
+        //- Outer iterations of this step, and the last viscosity change
+        label nIter_;
+        scalar etaChange_;
+
+        //- The last step used the whole limit without converging
+        bool failed_;
+
+        //- Non-converged steps in a row
+        label nFailedInARow_;
+
+        //- The most non-converged steps in a row before the run stops
+        static constexpr label maxFailures_ = 10;
+
+
+    // Private Member Functions
+
+        //- The last initial residual of a field in this step (-1: none)
+        scalar lastResidual(const word& fieldName) const;
+
+
+public:
+
+    // Constructors
+
+        outerIterationMonitor
+        (
+            const pimpleControl& pimple,
+            const volScalarField& alpha,
+            const volScalarField& nu
+        );
+
+
+    // Member Functions
+
+        //- True with more than one outer iteration per step
+        bool active() const { return active_; }
+
+        //- Before the viscosity is corrected in an outer iteration
+        void storeViscosity();
+
+        //- After it: measure and register the change of eta
+        void recordViscosityChange();
+
+        //- End of the step: log the iterations and residuals; true if the
+        //  step used the whole limit without meeting the criteria
+        bool endStep(const pimpleControl& pimple);
+
+        //- The last step did not converge
+        bool failed() const { return failed_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,59 @@
+"""The converged-step mode (PIMPLE consistent yes, nOuterCorrectors > 1;
+outerIterationMonitor.H, docs/numerics.md "Converged steps").
+
+- The grain column at rest keeps its exact solution (lithostatic p, u = 0)
+  with SIMPLEC coupling at dt = 0.05, a viscous number etaMax dt/dx^2 of
+  90, under the same tolerances as tests/verification/test_column_at_rest.
+- Every step logs its outer iterations and final residuals.
+- A step whose outer iterations miss the residualControl criteria is
+  reported and the next step is half as long.
+"""
+
+import os
+import re
+
+from foamcase import run
+from verification.test_column_at_rest import make_column, run_column
+
+CONVERGED = {"consistent": "yes", "nOuterCorrectors": 4,
+             # U's normalised residual of a column at rest is noise at
+             # 1e-4 (velocities of 1e-11): 1e-3 is the meaningful level
+             "residualControl": {"U": {"tolerance": 1e-3, "relTol": 0},
+                                 "p_rgh": {"tolerance": 1e-4, "relTol": 0},
+                                 "nu1": {"tolerance": 1e-2, "relTol": 0}}}
+
+
+def test_column_at_rest_converged_steps(case_dir):
+    perr, umax, Ueta = run_column(case_dir, pimple_extra=CONVERGED)
+    assert perr <= 0.01
+    assert umax <= 1e-3 * Ueta
+    log = open(os.path.join(case_dir, "log.granularInterFoam")).read()
+    steps = len(re.findall(r"(?m)^Time = ", log))
+    lines = re.findall(r"(?m)^Outer iterations: (\d+) of 4, residuals U "
+                       r"(\S+), p_rgh (\S+), eta change (\S+)", log)
+    assert len(lines) == steps > 0
+    # only the first step from rest may miss the criteria
+    halvings = re.findall(r"(?m)^deltaT halved to", log)
+    assert len(halvings) <= 1, halvings
+
+
+def test_unconverged_step_halves_the_next(case_dir):
+    """Criteria that no step can meet: each step halves the next, and after
+    10 such steps in a row the run stops with the residuals named."""
+    strict = dict(CONVERGED, nOuterCorrectors=2,
+                  residualControl={"U": {"tolerance": 1e-30, "relTol": 0}})
+    make_column(case_dir, pimple_extra=strict, end=1)
+    rc, log = run("granularInterFoam", case_dir, check=False)
+    assert rc != 0
+    assert "did not converge in 10 time steps in a row" in log
+    assert "last residuals U" in log and "residualControl" in log
+    assert len(re.findall(r"(?m)^Time = ", log)) == 10
+    assert "Outer iterations: 2 of 2" in log
+    assert "NOT CONVERGED: the next deltaT is halved" in log
+    before = [float(v) for v in re.findall(r"(?m)^deltaT = (\S+)", log)]
+    halved = [float(v) for v in re.findall(
+        r"(?m)^deltaT halved to (\S+) \(outer iterations not converged\)",
+        log)]
+    assert halved, log[-2000:]
+    # each halving follows the controller's step of the same time step
+    assert abs(halved[0] - 0.5 * before[1]) <= 1e-12 * before[1]
