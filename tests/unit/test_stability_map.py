@@ -19,7 +19,9 @@ def entry(case, rel, key):
         return re.search(r"(?m)^\s*%s\s+([^;]+);" % key, f.read()).group(1)
 
 
-@pytest.mark.parametrize("preset", sorted(stability_map.PRESETS))
+# the map's presets (its --smoke silo is checked by test_benchmarks_smoke)
+@pytest.mark.parametrize("preset", sorted(set(stability_map.PRESETS)
+                                          - {"smoke"}))
 @pytest.mark.parametrize("name", list(stability_map.CASES))
 def test_case_sets_up(name, preset):
     case = os.path.join(WORK, "test_stability_map", preset, name)
