@@ -27,6 +27,7 @@ import sys
 
 import numpy as np
 
+from . import discretisation
 from .foamdict import read
 
 PAPER_TIME_UNIT = math.sqrt(15.0)
@@ -164,6 +165,9 @@ def plot(result, series, path):
     ax[1].set_xlabel(r"$t/\sqrt{d/g}$")
     ax[1].set_ylabel(r"$\hat Q = Q/\sqrt{g d^5}$")
     ax[1].legend()
+    if "discretisation_error" in result:
+        fig.suptitle(r"$\pm$ statistical only; " + discretisation.describe(
+            result["discretisation_error"]), fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -197,6 +201,7 @@ def main(argv=None):
         print("siloFlowRate: ERROR: %s" % err, file=sys.stderr)
         return 1
     res["outlets"] = outlets
+    res["discretisation_error"] = discretisation.measured_error(a.case)
     with open(os.path.join(a.case, a.json), "w") as f:
         json.dump(res, f, indent=2)
     plot(res, series, os.path.join(a.case, a.plot))
@@ -205,6 +210,8 @@ def main(argv=None):
                    res["window"][1], res["Q_hat_first_half"],
                    res["Q_hat_second_half"],
                    "steady" if res["steady"] else "NOT steady"))
+    print("  (± is the fit's statistical error; %s)"
+          % discretisation.describe(res["discretisation_error"]))
     if res["mass_balance_rel_error"] is not None:
         print("mass balance: max relative error %.3g"
               % res["mass_balance_rel_error"])

@@ -87,3 +87,66 @@ def test_cli_writes_json_and_png(case_dir):
 def test_missing_logs_fail_cleanly(case_dir, capsys):
     assert flowrate.main([case_dir]) == 1
     assert "postProcessing/grainVolume" in capsys.readouterr().err
+
+
+# --- The discretisation error beside the statistical one (issue J item 5)
+
+def tutorial_copy(tmp_path, name="twoOrifice"):
+    import shutil
+    from conftest import ROOT
+    case = str(tmp_path / name)
+    for sub in ("system", "constant"):
+        shutil.copytree(os.path.join(ROOT, "tutorials", "silo", name, sub),
+                        os.path.join(case, sub))
+    return case
+
+
+@pytest.mark.parametrize("name,orifices,rel", [("twoOrifice", 2, -0.185),
+                                               ("singleOrifice", 1, -0.22)])
+def test_measured_error_of_the_tutorials(tmp_path, name, orifices, rel):
+    from silofoam import discretisation
+    err = discretisation.measured_error(tutorial_copy(tmp_path, name))
+    assert err["relative"] == rel and err["orifices"] == orifices
+    assert err["preset"] == "standard" and err["source"] == "docs/accuracy.md"
+
+
+@pytest.mark.parametrize("file,old,new,why", [
+    ("system/siloDict", "separation      18.75;", "separation      9.375;",
+     "separation = 9.375"),
+    ("system/siloDict", "preset          standard;", "cellsAcross 100;",
+     "no measured preset"),
+    ("constant/transportProperties", "etaMax      1800;", "etaMax      300;",
+     "etaMax = 300"),
+    ("system/fvSolution", "nOuterCorrectors    1;", "nOuterCorrectors    3;",
+     "time stepping"),
+])
+def test_changed_case_is_not_measured(tmp_path, file, old, new, why):
+    from silofoam import discretisation
+    case = tutorial_copy(tmp_path)
+    path = os.path.join(case, file)
+    with open(path) as f:
+        s = f.read()
+    assert old in s, (file, old)
+    with open(path, "w") as f:
+        f.write(s.replace(old, new))
+    err = discretisation.measured_error(case)
+    assert err["relative"] is None
+    assert why in err["note"], err["note"]
+
+
+def test_flow_rate_reports_the_discretisation_error(tmp_path, capsys):
+    import shutil
+    from conftest import ROOT
+    case = tutorial_copy(tmp_path)
+    t, V, rate = synthetic()
+    write_logs(case, t, V, {"outletLeft": rate / 2,     # (and writes a
+                            "outletRight": rate / 2})   # transportProperties)
+    shutil.copy(os.path.join(ROOT, "tutorials", "silo", "twoOrifice",
+                             "constant", "transportProperties"),
+                os.path.join(case, "constant"))
+    assert flowrate.main([case, "--skip", "10"]) == 0
+    out = capsys.readouterr().out
+    assert "statistical error; discretisation error -18.5 % against the " \
+        "grid limit 58.3" in out
+    with open(os.path.join(case, "flowRate.json")) as f:
+        assert json.load(f)["discretisation_error"]["relative"] == -0.185

@@ -1,0 +1,101 @@
+"""The measured discretisation error of a silo case's flow rate.
+
+siloFlowRate's ± is the fit's statistical error only.  The grid error of the
+presets is far larger (first order in dx, docs/accuracy.md), so each run
+reports it beside the statistical one: measured for the tutorials' silos at
+their presets, "not measured" for anything else.
+
+A case counts as a measured silo when its siloDict has the tutorial's
+geometry (150 x 150 d, fill 140 d, W = 9.375 d, and for two orifices
+L = 18.75 d), a preset, the base mu(I) at medium friction with
+etaMax 1800, and no extension; the viscous-number time stepping of the
+presets.  The numbers are the preset rows of docs/accuracy.md (Richardson
+limits of the grid series, measured 2026-12-12).
+"""
+
+import os
+
+from .foamdict import FoamDictError, read
+
+#: (orifices, preset): (Q_hat of the preset, relative error, grid limit Q0,
+#: its uncertainty)
+MEASURED = {
+    (2, "coarse"): (43.63, -0.25, 58.3, 0.8),
+    (2, "standard"): (47.52, -0.185, 58.3, 0.8),
+    (2, "fine"): (51.33, -0.12, 58.3, 0.8),
+    (1, "coarse"): (21.74, -0.30, 30.9, 0.2),
+    (1, "standard"): (23.99, -0.22, 30.9, 0.2),
+    (1, "fine"): (26.18, -0.15, 30.9, 0.2),
+}
+
+GEOMETRY = {"siloWidth": 150, "siloHeight": 150, "fillHeight": 140,
+            "orificeWidth": 9.375}
+SEPARATION = 18.75
+MEDIUM = {"mu_s": 0.62, "dmu": 0.48, "etaMax": 1800}
+SOURCE = "docs/accuracy.md"
+
+
+def _why_not(case):
+    """None if the case is a measured silo, else the reason it is not."""
+    try:
+        silo = read(os.path.join(case, "system", "siloDict"))
+    except (OSError, FoamDictError):
+        return "no siloDict"
+    for k, v in GEOMETRY.items():
+        if silo.get(k) != v:
+            return "%s = %s, not the measured %s" % (k, silo.get(k), v)
+    n = silo.get("nOrifices")
+    if n == 2 and silo.get("separation") != SEPARATION:
+        return "separation = %s, not the measured %s" % (
+            silo.get("separation"), SEPARATION)
+    if (n, silo.get("preset")) not in MEASURED:
+        return "no measured preset (preset %s, %s orifices)" % (
+            silo.get("preset", "none: cellsAcross"), n)
+    try:
+        tp = read(os.path.join(case, "constant", "transportProperties"))
+        gp = read(os.path.join(case, "constant", "granularProperties"))
+    except (OSError, FoamDictError) as err:
+        return str(err)
+    grains = tp.get("grains", {})
+    if grains.get("transportModel") != "muI":
+        return "transportModel %s, not muI" % grains.get("transportModel")
+    coeffs = grains.get("muICoeffs", {})
+    for k, v in MEDIUM.items():
+        if coeffs.get(k) != v:
+            return "%s = %s, not the measured %s" % (k, coeffs.get(k), v)
+    for ext in ("wallFriction", "dilatancy"):
+        if gp.get(ext, {}).get("type", "none") != "none":
+            return "%s on" % ext
+    try:
+        pimple = read(os.path.join(case, "system", "fvSolution")).get(
+            "PIMPLE", {})
+    except (OSError, FoamDictError) as err:
+        return str(err)
+    if pimple.get("consistent") in (True, "yes", "on", "true") or \
+            pimple.get("nOuterCorrectors", 1) != 1:
+        return "time stepping other than the presets' (PIMPLE)"
+    return None
+
+
+def measured_error(case):
+    """{'relative', 'Q0', 'Q0_error', 'preset', 'source'} for a measured
+    silo, or {'relative': None, 'note': why it is not measured}."""
+    why = _why_not(case)
+    if why is not None:
+        return {"relative": None,
+                "note": "not measured for this case (%s)" % why}
+    silo = read(os.path.join(case, "system", "siloDict"))
+    n, preset = silo["nOrifices"], silo["preset"]
+    _, rel, q0, dq0 = MEASURED[(n, preset)]
+    return {"relative": rel, "Q0": q0, "Q0_error": dq0, "preset": preset,
+            "orifices": n, "source": SOURCE}
+
+
+def describe(err):
+    """One line for the text output and the plot."""
+    if err["relative"] is None:
+        return "discretisation error: " + err["note"]
+    return ("discretisation error %+.1f %% against the grid limit "
+            "%.1f ± %.1f (preset %s, %s)"
+            % (100 * err["relative"], err["Q0"], err["Q0_error"],
+               err["preset"], err["source"]))
