@@ -38,4 +38,4 @@ start=$(date +%s)
 granularInterFoam > log.granularInterFoam 2>&1
 echo "$name: wall $(( $(date +%s) - start )) s"
 skip=$(/usr/bin/python3 -c "print(min(8.0, $tEnd/2))")
-siloFlowRate . --skip "$skip" | head -2
+siloFlowRate . --skip "$skip" | grep -v "^wrote "
