@@ -76,9 +76,16 @@ void Foam::startupChecks::checkTimeControls(const Time& runTime)
             << "    allowed range: " << positive.str().c_str() << nl
             << exit(FatalIOError);
     }
+}
 
+
+void Foam::startupChecks::checkFirstStep(const Time& runTime)
+{
+    const dictionary& dict = runTime.controlDict();
     const word stopAt(dict.getOrDefault<word>("stopAt", "endTime"));
     const scalar endTime = runTime.endTime().value();
+    const scalar deltaT = runTime.deltaTValue();
+
     if (stopAt == "endTime" && !(endTime > runTime.value()))
     {
         FatalIOErrorInFunction(dict)
@@ -90,15 +97,6 @@ void Foam::startupChecks::checkTimeControls(const Time& runTime)
             << range::largest << "]" << nl
             << exit(FatalIOError);
     }
-}
-
-
-void Foam::startupChecks::checkFirstStep(const Time& runTime)
-{
-    const dictionary& dict = runTime.controlDict();
-    const word stopAt(dict.getOrDefault<word>("stopAt", "endTime"));
-    const scalar endTime = runTime.endTime().value();
-    const scalar deltaT = runTime.deltaTValue();
 
     // Time::run() takes a step only while t < endTime - deltaT/2
     if (stopAt == "endTime" && !(runTime.value() < endTime - 0.5*deltaT))

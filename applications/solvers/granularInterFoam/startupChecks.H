@@ -80,11 +80,12 @@ public:
     //  built (Time divides by writeInterval)
     static void checkControlDict(const fileName& controlDict);
 
-    //- The start time, endTime and the time step in force
+    //- The time step in force (a restart takes it from uniform/time)
     static void checkTimeControls(const Time& runTime);
 
-    //- The first time step fits before endTime (Time::run() would return
-    //  at once): call it once the initial step is set
+    //- endTime lies after the start time, by at least half the initial
+    //  step (else Time::run() returns at once): call it once the initial
+    //  step is set
     static void checkFirstStep(const Time& runTime);
 
     //- PIMPLE, alpha and linear-solver controls in system/fvSolution
