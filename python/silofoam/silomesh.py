@@ -13,8 +13,18 @@ Conventions (docs/units.md):
   whole numbers, dx = siloWidth/cellsAcross.  The fill height is rounded to
   the nearest cell face and the value used is printed.
 
-Resolution: either ``preset coarse|standard|fine`` or an explicit
-``cellsAcross N`` (exactly one of the two).  A preset fixes N and the
+Resolution: a ``preset`` name, an explicit uniform ``cellsAcross N``, or
+an explicit graded mesh (exactly one of the three):
+
+* uniform: square cells dx = siloWidth/cellsAcross everywhere;
+* graded (``orificeCells``, ``bulkCellSize``, ``refinementMargin``,
+  ``expansionRatio``): square cells dx_o = W/orificeCells over the
+  openings, ``refinementMargin`` beyond them on both sides and above the
+  floor; outside that region the cell size grows geometrically, by at most
+  ``expansionRatio`` from one cell to the next, to about ``bulkCellSize``,
+  in x and in y separately (a tensor-product multi-block blockMesh:
+  all hexahedra, no hanging faces; docs/numerics.md "Orifice-resolving
+  meshes").  A preset fixes N and the
 time-step controls; silomesh writes them to ``system/presetControls``,
 which the tutorials' controlDict includes.  With ``cellsAcross`` the
 standard controls are written.  Measured Q-hat and wall time of each
@@ -38,9 +48,16 @@ KEYS = {
     "nOrifices": "1 or 2",
     "orificeWidth": "W, width of each orifice (d)",
     "separation": "L, edge-to-edge gap of the two orifices (d)",
-    "cellsAcross": "N, cells across the silo width",
-    "preset": "coarse, standard or fine (sets N and the time-step controls)",
+    "cellsAcross": "N, cells across the silo width (uniform mesh)",
+    "orificeCells": "graded mesh: cells across each orifice",
+    "bulkCellSize": "graded mesh: cell size far from the orifices (d)",
+    "refinementMargin": "graded mesh: width of the fine region beyond the "
+                        "openings and above the floor (d)",
+    "expansionRatio": "graded mesh: largest size ratio of neighbour cells",
+    "preset": "a preset name (sets the mesh and the time-step controls)",
 }
+GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
+               "expansionRatio")
 
 #: Resolution presets: cells across the silo and the time-step controls
 #: (docs/numerics.md).  With the paper's W = 9.375 d the orifice is 6, 8
@@ -51,6 +68,8 @@ PRESETS = {
     "fine": dict(cellsAcross=192, maxCo=0.5, maxViscousNo=5),
 }
 CONTROLS = ("maxCo", "maxViscousNo")
+#: The time-step controls of an explicit graded mesh
+GRADED_CONTROLS = "standard"
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
   siloFoam: written by silofoam.silomesh from system/siloDict; do not edit
@@ -78,28 +97,49 @@ def _whole(value, what):
     return int(n)
 
 
+def _graded_run(dx0, dx1, ratio):
+    """Cells growing geometrically from next to a cell of size dx0 up to
+    about dx1, each at most ``ratio`` times its neighbour: (n, r, length)
+    with sizes dx0 r, dx0 r^2, ..., dx0 r^n = dx1."""
+    if dx1 <= dx0 * (1 + 1e-9):
+        return 0, 1.0, 0.0
+    n = int(math.ceil(math.log(dx1 / dx0) / math.log(ratio) - 1e-9))
+    r = (dx1 / dx0) ** (1.0 / n)
+    return n, r, dx0 * r * (r ** n - 1) / (r - 1)
+
+
 class SiloGeometry:
-    """A checked flat-bottomed silo with one or two orifices."""
+    """A checked flat-bottomed silo with one or two orifices, meshed
+    uniformly (cellsAcross) or graded towards the openings (graded)."""
 
     def __init__(self, siloWidth, siloHeight, fillHeight, nOrifices,
-                 orificeWidth, cellsAcross, separation=None,
-                 source="siloDict"):
+                 orificeWidth, cellsAcross=None, separation=None,
+                 source="siloDict", graded=None):
         self.source = source
         num = {"siloWidth": siloWidth, "siloHeight": siloHeight,
                "fillHeight": fillHeight, "orificeWidth": orificeWidth,
-               "cellsAcross": cellsAcross, "nOrifices": nOrifices}
+               "nOrifices": nOrifices}
+        if cellsAcross is not None:
+            num["cellsAcross"] = cellsAcross
         if separation is not None:
             num["separation"] = separation
+        if graded is not None:
+            num.update(graded)
         for k, v in num.items():
             if isinstance(v, bool) or not isinstance(v, (int, float)) \
                     or not math.isfinite(v):
                 raise GeometryError("%s: entry '%s' = %r is not a number"
                                     % (source, k, v))
+        if (cellsAcross is None) == (graded is None):
+            raise GeometryError("%s: give either 'cellsAcross' (uniform) or "
+                                "the graded entries %s" % (
+                                    source, ", ".join(GRADED_KEYS)))
         self._positive("siloWidth", siloWidth)
         self._positive("siloHeight", siloHeight)
         self._positive("fillHeight", fillHeight)
         self._positive("orificeWidth", orificeWidth)
-        if not isinstance(cellsAcross, int) or cellsAcross < 4:
+        if cellsAcross is not None and (not isinstance(cellsAcross, int)
+                                        or cellsAcross < 4):
             raise GeometryError(
                 "%s: entry 'cellsAcross' = %r must be an integer >= 4"
                 % (source, cellsAcross))
@@ -113,9 +153,8 @@ class SiloGeometry:
 
         self.W, self.H = float(siloWidth), float(siloHeight)
         self.w, self.n = float(orificeWidth), nOrifices
-        self.N = cellsAcross
-        self.dx = self.W / self.N
         self.L = None
+        self.graded = dict(graded) if graded is not None else None
 
         if nOrifices == 2:
             if separation is None:
@@ -136,10 +175,37 @@ class SiloGeometry:
             raise GeometryError(
                 "%s: the orifices (total span %g d) do not fit in the silo "
                 "width %g d" % (source, span, self.W))
+        c = self.W / 2
+        if nOrifices == 1:
+            self.openings = [("outlet", c - self.w / 2, c + self.w / 2)]
+        else:
+            self.openings = [("outletLeft", c - self.L / 2 - self.w,
+                              c - self.L / 2),
+                             ("outletRight", c + self.L / 2,
+                              c + self.L / 2 + self.w)]
+        if graded is None:
+            self._uniform(cellsAcross)
+        else:
+            self._graded(**graded)
+        self.N = sum(s[2] for s in self.xsegs)
+        faces = self.y_faces()
+        nFill = min(range(1, len(faces)),
+                    key=lambda j: abs(faces[j] - fillHeight))
+        self.fill = faces[nFill]
 
-        self.ny = _whole(self.H / self.dx,
-                         source + ": siloHeight/dx = %g is not a whole number "
-                         "of cells (dx = siloWidth/cellsAcross)")
+    def _positive(self, key, value):
+        if not value > 0:
+            raise GeometryError("%s: entry '%s' = %g; allowed: (0, inf)"
+                                % (self.source, key, value))
+
+    def _uniform(self, cellsAcross):
+        """Square cells dx = siloWidth/cellsAcross; x segments between the
+        orifice edges."""
+        source = self.source
+        self.dx = self.dxOrifice = self.W / cellsAcross
+        ny = _whole(self.H / self.dx,
+                    source + ": siloHeight/dx = %g is not a whole number "
+                    "of cells (dx = siloWidth/cellsAcross)")
         self.nW = _whole(self.w / self.dx,
                          source + ": orificeWidth/dx = %g: the orifice edges "
                          "do not fall on cell faces; choose cellsAcross so "
@@ -148,12 +214,11 @@ class SiloGeometry:
             raise GeometryError("%s: orificeWidth is less than one cell"
                                 % source)
         c = self.W / 2
-        if nOrifices == 1:
+        if self.n == 1:
             _whole((c - self.w / 2) / self.dx,
                    source + ": orifice edge at %g cells is not on a cell "
                    "face; use an even number of cells across the orifice "
                    "or change cellsAcross")
-            self.openings = [("outlet", c - self.w / 2, c + self.w / 2)]
         else:
             _whole(self.L / (2 * self.dx),
                    source + ": separation/(2 dx) = %g: the orifice edges do "
@@ -161,17 +226,78 @@ class SiloGeometry:
                    "cells")
             _whole(c / self.dx, source + ": silo axis at %g cells is not a "
                    "cell face; use an even cellsAcross")
-            self.openings = [("outletLeft", c - self.L / 2 - self.w,
-                              c - self.L / 2),
-                             ("outletRight", c + self.L / 2,
-                              c + self.L / 2 + self.w)]
-        nFill = max(1, round(fillHeight / self.dx))
-        self.fill = nFill * self.dx
+        xs = self.breakpoints()
+        self.xsegs = [(a, b, _whole((b - a) / self.dx, "internal error: "
+                                    "column of %g cells"), 1.0)
+                      for a, b in zip(xs[:-1], xs[1:])]
+        self.ysegs = [(0.0, self.H, ny, 1.0)]
 
-    def _positive(self, key, value):
-        if not value > 0:
-            raise GeometryError("%s: entry '%s' = %g; allowed: (0, inf)"
-                                % (self.source, key, value))
+    def _graded(self, orificeCells, bulkCellSize, refinementMargin,
+                expansionRatio):
+        """Tensor-product grading: uniform dx_o over the openings plus the
+        margin (in x) and up to the margin (in y), geometric growth by
+        at most expansionRatio, then uniform cells of about bulkCellSize."""
+        source = self.source
+        if not isinstance(orificeCells, int) or orificeCells < 2:
+            raise GeometryError(
+                "%s: entry 'orificeCells' = %r must be an integer >= 2"
+                % (source, orificeCells))
+        dxo = self.w / orificeCells
+        if not dxo <= bulkCellSize <= min(self.W, self.H) / 4:
+            raise GeometryError(
+                "%s: entry 'bulkCellSize' = %g; allowed: [%g, %g] (from the "
+                "orifice cell size W/orificeCells to a quarter of the silo)"
+                % (source, bulkCellSize, dxo, min(self.W, self.H) / 4))
+        if not 1 < expansionRatio <= 1.5:
+            raise GeometryError(
+                "%s: entry 'expansionRatio' = %g; allowed: (1, 1.5]"
+                % (source, expansionRatio))
+        if refinementMargin < 0:
+            raise GeometryError(
+                "%s: entry 'refinementMargin' = %g; allowed: [0, inf)"
+                % (source, refinementMargin))
+        self.dxOrifice = dxo
+        self.dx = float(bulkCellSize)
+        self.nW = orificeCells
+        if self.n == 2:
+            _whole(self.L / dxo, source + ": separation/dx_o = %g: the "
+                   "orifice edges do not fall on cell faces; choose "
+                   "orificeCells so that separation is a whole number of "
+                   "orifice cells")
+        nm = int(round(refinementMargin / dxo))
+        margin = nm * dxo
+        lo, hi = self.openings[0][1] - margin, self.openings[-1][2] + margin
+        ng, r, lg = _graded_run(dxo, self.dx, expansionRatio)
+        room = min(lo, self.W - hi, self.H - margin)
+        if room < lg + 0.5 * self.dx:
+            raise GeometryError(
+                "%s: the graded region does not fit: refinementMargin %g d "
+                "plus %d growing cells (%g d) from dx_o = %g d to "
+                "bulkCellSize %g d leave %g d to the wall or the top; reduce "
+                "refinementMargin or bulkCellSize, or raise expansionRatio"
+                % (source, margin, ng, lg, dxo, self.dx, room - lg))
+
+        def bulk(a, b):
+            return (a, b, max(1, int(round((b - a) / self.dx))), 1.0)
+
+        # x: wall | bulk | growing | margin, openings, gaps, margin |
+        #    growing | bulk | wall  (blockMesh grading: last/first cell)
+        fine = [lo] + self.breakpoints()[1:-1] + [hi]
+        x = [bulk(0.0, lo - lg)]
+        if ng:
+            x.append((lo - lg, lo, ng, r ** (1 - ng)))
+        for a, b in zip(fine[:-1], fine[1:]):
+            x.append((a, b, _whole((b - a) / dxo, "internal error: fine "
+                                   "column of %g cells"), 1.0))
+        if ng:
+            x.append((hi, hi + lg, ng, r ** (ng - 1)))
+        x.append(bulk(hi + lg, self.W))
+        self.xsegs = [s for s in x if s[1] - s[0] > 1e-12]
+        y = [(0.0, margin, nm, 1.0)] if nm else []
+        if ng:
+            y.append((margin, margin + lg, ng, r ** (ng - 1)))
+        y.append(bulk(margin + lg, self.H))
+        self.ysegs = y
 
     # ------------------------------------------------------------------
     def breakpoints(self):
@@ -180,6 +306,30 @@ class SiloGeometry:
             xs.update((a, b))
         return sorted(xs)
 
+    @staticmethod
+    def _faces(segs):
+        out = [segs[0][0]]
+        for a, b, n, e in segs:
+            if e == 1.0:
+                out += [a + (b - a) * (k + 1) / n for k in range(n)]
+            else:
+                r = e ** (1.0 / (n - 1))
+                s0 = (b - a) * (r - 1) / (r ** n - 1)
+                out += [a + s0 * (r ** (k + 1) - 1) / (r - 1)
+                        for k in range(n)]
+        return out
+
+    def x_faces(self):
+        """x of every cell face column, left to right."""
+        return self._faces(self.xsegs)
+
+    def y_faces(self):
+        """y of every cell face row, floor to top."""
+        return self._faces(self.ysegs)
+
+    def n_cells(self):
+        return self.N * sum(s[2] for s in self.ysegs)
+
     def patch_of_column(self, a, b):
         for name, lo, hi in self.openings:
             if lo - 1e-9 <= a and b <= hi + 1e-9:
@@ -187,44 +337,43 @@ class SiloGeometry:
         return "walls"
 
     def block_mesh_dict(self):
-        xs = self.breakpoints()
+        xs = [s[0] for s in self.xsegs] + [self.W]
+        ys = [s[0] for s in self.ysegs] + [self.H]
+        nx, ny = len(xs), len(ys)
         dz = 1.0    # one grain diameter thick: flux = Q of a slab of width d
 
         def v(i, j, k):
-            return (2 * i + j) * 2 + k
+            return (i * ny + j) * 2 + k
 
-        verts = []
-        for x in xs:
-            for y in (0.0, self.H):
-                for z in (0.0, dz):
-                    verts.append("    (%.12g %.12g %.12g)" % (x, y, z))
+        verts = ["    (%.12g %.12g %.12g)" % (x, y, z)
+                 for x in xs for y in ys for z in (0.0, dz)]
         blocks, patches = [], {}
-        for i in range(len(xs) - 1):
-            nx = _whole((xs[i + 1] - xs[i]) / self.dx,
-                        "internal error: column of %g cells")
-            blocks.append(
-                "    hex (%d %d %d %d %d %d %d %d) (%d %d 1) simpleGrading "
-                "(1 1 1)" % (v(i, 0, 0), v(i + 1, 0, 0), v(i + 1, 1, 0),
-                             v(i, 1, 0), v(i, 0, 1), v(i + 1, 0, 1),
-                             v(i + 1, 1, 1), v(i, 1, 1), nx, self.ny))
-            bottom = "(%d %d %d %d)" % (v(i, 0, 0), v(i + 1, 0, 0),
-                                        v(i + 1, 0, 1), v(i, 0, 1))
-            patches.setdefault(self.patch_of_column(xs[i], xs[i + 1]),
-                               []).append(bottom)
+        for i, (xa, xb, ncx, ex) in enumerate(self.xsegs):
+            for j, (_, _, ncy, ey) in enumerate(self.ysegs):
+                blocks.append(
+                    "    hex (%d %d %d %d %d %d %d %d) (%d %d 1) "
+                    "simpleGrading (%.12g %.12g 1)"
+                    % (v(i, j, 0), v(i + 1, j, 0), v(i + 1, j + 1, 0),
+                       v(i, j + 1, 0), v(i, j, 1), v(i + 1, j, 1),
+                       v(i + 1, j + 1, 1), v(i, j + 1, 1), ncx, ncy, ex, ey))
+                patches.setdefault("frontAndBack", []).extend([
+                    "(%d %d %d %d)" % (v(i, j, 0), v(i, j + 1, 0),
+                                       v(i + 1, j + 1, 0), v(i + 1, j, 0)),
+                    "(%d %d %d %d)" % (v(i, j, 1), v(i + 1, j, 1),
+                                       v(i + 1, j + 1, 1), v(i, j + 1, 1))])
+            patches.setdefault(self.patch_of_column(xa, xb), []).append(
+                "(%d %d %d %d)" % (v(i, 0, 0), v(i + 1, 0, 0),
+                                   v(i + 1, 0, 1), v(i, 0, 1)))
             patches.setdefault("atmosphere", []).append(
-                "(%d %d %d %d)" % (v(i, 1, 0), v(i, 1, 1), v(i + 1, 1, 1),
-                                   v(i + 1, 1, 0)))
-            patches.setdefault("frontAndBack", []).extend([
-                "(%d %d %d %d)" % (v(i, 0, 0), v(i, 1, 0), v(i + 1, 1, 0),
-                                   v(i + 1, 0, 0)),
-                "(%d %d %d %d)" % (v(i, 0, 1), v(i + 1, 0, 1),
-                                   v(i + 1, 1, 1), v(i, 1, 1))])
-        n = len(xs) - 1
-        patches["walls"].extend([
-            "(%d %d %d %d)" % (v(0, 0, 0), v(0, 0, 1), v(0, 1, 1),
-                               v(0, 1, 0)),
-            "(%d %d %d %d)" % (v(n, 0, 0), v(n, 1, 0), v(n, 1, 1),
-                               v(n, 0, 1))])
+                "(%d %d %d %d)" % (v(i, ny - 1, 0), v(i, ny - 1, 1),
+                                   v(i + 1, ny - 1, 1), v(i + 1, ny - 1, 0)))
+        n = nx - 1
+        for j in range(ny - 1):
+            patches["walls"].extend([
+                "(%d %d %d %d)" % (v(0, j, 0), v(0, j, 1), v(0, j + 1, 1),
+                                   v(0, j + 1, 0)),
+                "(%d %d %d %d)" % (v(n, j, 0), v(n, j + 1, 0),
+                                   v(n, j + 1, 1), v(n, j, 1))])
         types = {"walls": "wall", "atmosphere": "patch",
                  "frontAndBack": "empty"}
         out = [HEADER % "blockMeshDict", "scale 1;\n\nvertices\n(\n"]
@@ -251,8 +400,15 @@ class SiloGeometry:
                 "        );\n    }\n);\n" % (self.W + 1, self.fill))
 
     def summary(self):
-        s = ("silo %g d x %g d, %d x %d cells (dx = %g d), fill %g d, "
-             % (self.W, self.H, self.N, self.ny, self.dx, self.fill))
+        ny = sum(s[2] for s in self.ysegs)
+        if self.graded is None:
+            s = ("silo %g d x %g d, %d x %d cells (dx = %g d), fill %g d, "
+                 % (self.W, self.H, self.N, ny, self.dx, self.fill))
+        else:
+            s = ("silo %g d x %g d, graded %d x %d cells (dx = %g d at the "
+                 "orifices, %g d in the bulk, expansion <= %g), fill %g d, "
+                 % (self.W, self.H, self.N, ny, self.dxOrifice, self.dx,
+                    self.graded["expansionRatio"], self.fill))
         if self.n == 1:
             s += "one orifice W = %g d (%d cells)" % (self.w, self.nW)
         else:
@@ -275,41 +431,68 @@ def read_silo_dict(case):
         raise GeometryError("%s: unknown entry '%s'; allowed: %s"
                             % (path, unknown[0], ", ".join(sorted(KEYS))))
     for k in KEYS:
-        if k not in d and k not in ("separation", "preset", "cellsAcross"):
+        if k not in d and k not in ("separation", "preset", "cellsAcross") \
+                and k not in GRADED_KEYS:
             raise GeometryError("%s: missing entry '%s' (%s)"
                                 % (path, k, KEYS[k]))
     controls = resolution(d, path)
-    args = {k: d[k] for k in KEYS if k in d and k != "preset"}
-    args["cellsAcross"] = controls["cellsAcross"]
+    args = {k: d[k] for k in KEYS if k in d and k != "preset"
+            and k != "cellsAcross" and k not in GRADED_KEYS}
+    if "graded" in controls:
+        args["graded"] = controls["graded"]
+    else:
+        args["cellsAcross"] = controls["cellsAcross"]
     geo = SiloGeometry(source=path, **args)
     geo.controls = controls
     return geo
 
 
 def resolution(d, source="siloDict"):
-    """The preset (or the explicit cellsAcross) of a siloDict: a dict with
-    cellsAcross, the time-step controls and the preset's name."""
-    if "preset" in d and "cellsAcross" in d:
-        raise GeometryError("%s: give either 'preset' or 'cellsAcross', not "
-                            "both" % source)
+    """The preset, the explicit cellsAcross or the explicit graded entries
+    of a siloDict: a dict with cellsAcross or graded, the time-step
+    controls and the preset's name ('custom' for explicit meshes)."""
+    given = [k for k in ("preset", "cellsAcross") if k in d]
+    graded = [k for k in GRADED_KEYS if k in d]
+    if graded:
+        given.append("graded entries")
+    if len(given) > 1:
+        raise GeometryError("%s: give one of 'preset', 'cellsAcross' or the "
+                            "graded entries (%s), not %s"
+                            % (source, ", ".join(GRADED_KEYS),
+                               " and ".join(given)))
     if "preset" in d:
         name = d["preset"]
         if name not in PRESETS:
             raise GeometryError("%s: entry 'preset' = %r; allowed: %s"
                                 % (source, name, ", ".join(PRESETS)))
         return dict(PRESETS[name], preset=name)
+    if graded:
+        missing = [k for k in GRADED_KEYS if k not in d]
+        if missing:
+            raise GeometryError("%s: graded mesh: missing entry '%s' (%s)"
+                                % (source, missing[0], KEYS[missing[0]]))
+        controls = {k: v for k, v in PRESETS[GRADED_CONTROLS].items()
+                    if k in CONTROLS}
+        return dict(controls, graded={k: d[k] for k in GRADED_KEYS},
+                    preset="custom")
     if "cellsAcross" not in d:
-        raise GeometryError("%s: missing entry 'preset' (%s) or "
-                            "'cellsAcross' (%s)"
-                            % (source, KEYS["preset"], KEYS["cellsAcross"]))
+        raise GeometryError("%s: missing entry 'preset' (%s), 'cellsAcross' "
+                            "(%s) or the graded entries (%s)"
+                            % (source, KEYS["preset"], KEYS["cellsAcross"],
+                               ", ".join(GRADED_KEYS)))
     return dict(PRESETS["standard"], cellsAcross=d["cellsAcross"],
                 preset="custom")
 
 
 def preset_controls(controls):
     """Text of system/presetControls (included by controlDict)."""
-    lines = ["// preset %s: %d cells across the silo\n"
-             % (controls["preset"], controls["cellsAcross"])]
+    if "graded" in controls:
+        lines = ["// preset %s: graded mesh, %s\n" % (
+            controls["preset"], ", ".join("%s %g" % kv for kv in
+                                          sorted(controls["graded"].items())))]
+    else:
+        lines = ["// preset %s: %d cells across the silo\n"
+                 % (controls["preset"], controls["cellsAcross"])]
     lines.append("maxCo           %g;\n" % controls["maxCo"])
     lines.append("maxAlphaCo      %g;\n" % controls["maxCo"])
     lines.append("// Viscous number nu dt/dx^2 (docs/numerics.md)\n")

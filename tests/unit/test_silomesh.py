@@ -71,3 +71,121 @@ def test_blockmesh_of_generated_dict(case_dir, tutorial, outlets):
         i = boundary.index(name)
         nFaces = int(boundary[i:].split("nFaces")[1].split(";")[0])
         assert nFaces == g.nW
+
+
+# --- graded meshes (orifice-resolving; docs/numerics.md) -------------------
+
+GRADED = dict(orificeCells=16, bulkCellSize=3.125, refinementMargin=9.375,
+              expansionRatio=1.15)
+
+
+def _graded(**edits):
+    args = dict(TABLE1, graded=dict(GRADED))
+    del args["cellsAcross"]
+    for k, v in edits.items():
+        if k in GRADED:
+            args["graded"][k] = v
+        else:
+            args[k] = v
+    return SiloGeometry(**args)
+
+
+@pytest.mark.parametrize("nOrifices", [1, 2])
+def test_graded_mesh_sizes(nOrifices):
+    g = _graded(nOrifices=nOrifices,
+                separation=18.75 if nOrifices == 2 else None)
+    x, y = g.x_faces(), g.y_faces()
+    assert x[0] == 0 and x[-1] == pytest.approx(150)
+    assert y[0] == 0 and y[-1] == pytest.approx(150)
+    dxo = 9.375 / 16
+    for _, a, b in g.openings:                     # edges on faces
+        assert min(abs(xf - a) for xf in x) < 1e-9
+        assert min(abs(xf - b) for xf in x) < 1e-9
+        inside = [b2 - a2 for a2, b2 in zip(x[:-1], x[1:])
+                  if a - 1e-9 <= a2 and b2 <= b + 1e-9]
+        assert len(inside) == 16
+        assert inside == pytest.approx([dxo] * 16)
+    for faces in (x, y):
+        sizes = [b - a for a, b in zip(faces[:-1], faces[1:])]
+        ratios = [max(s / t, t / s) for s, t in zip(sizes[:-1], sizes[1:])]
+        assert max(ratios) <= 1.15 * (1 + 1e-9)    # bounded expansion
+        assert min(sizes) == pytest.approx(dxo)
+        assert max(sizes) == pytest.approx(3.125, rel=0.25)
+    assert y[1] == pytest.approx(dxo)             # fine at the floor
+    # the fill height lies on a cell face
+    assert min(abs(yf - g.fill) for yf in y) < 1e-9
+    assert abs(g.fill - 140) <= 3.125
+
+
+@pytest.mark.parametrize("edits,text", [
+    (dict(orificeCells=1), "'orificeCells' = 1"),
+    (dict(orificeCells=8.5), "'orificeCells' = 8.5"),
+    (dict(bulkCellSize=0.1), "'bulkCellSize' = 0.1"),
+    (dict(bulkCellSize=50), "'bulkCellSize' = 50"),
+    (dict(expansionRatio=1), "'expansionRatio' = 1"),
+    (dict(expansionRatio=2), "'expansionRatio' = 2"),
+    (dict(refinementMargin=-1), "'refinementMargin' = -1"),
+    (dict(refinementMargin=50), "does not fit"),
+    (dict(separation=1.0), "separation/dx_o"),
+])
+def test_bad_graded_entries_are_refused(edits, text):
+    with pytest.raises(GeometryError) as err:
+        _graded(**edits)
+    assert text in str(err.value)
+
+
+@pytest.mark.parametrize("lines,text", [
+    ("cellsAcross 128;\norificeCells 16;\n", "not cellsAcross and graded"),
+    ("orificeCells 16;\nbulkCellSize 3;\nexpansionRatio 1.1;\n",
+     "missing entry 'refinementMargin'"),
+])
+def test_graded_dict_combinations_are_refused(case_dir, lines, text):
+    import os
+    import shutil
+    from silofoam import silomesh
+    from conftest import ROOT
+    src = os.path.join(ROOT, "tutorials", "silo", "twoOrifice", "system")
+    shutil.copytree(src, os.path.join(case_dir, "system"))
+    path = os.path.join(case_dir, "system", "siloDict")
+    text0 = open(path).read()
+    text0 = "\n".join(l for l in text0.splitlines()
+                      if not l.startswith("preset"))
+    with open(path, "w") as f:
+        f.write(text0 + "\n" + lines)
+    with pytest.raises(GeometryError) as err:
+        silomesh.read_silo_dict(case_dir)
+    assert text in str(err.value)
+
+
+@pytest.mark.parametrize("tutorial,nOrifices", [("twoOrifice", 2),
+                                                ("singleOrifice", 1)])
+def test_blockmesh_of_graded_dict(case_dir, tutorial, nOrifices):
+    """blockMesh builds the graded mesh: hexahedra only, checkMesh OK, the
+    outlets have orificeCells faces, the cell count is the geometry's."""
+    import os
+    import re
+    import shutil
+    from foamcase import run
+    from silofoam import silomesh
+    from conftest import ROOT
+    src = os.path.join(ROOT, "tutorials", "silo", tutorial)
+    for d in ("system", "constant"):
+        shutil.copytree(os.path.join(src, d), os.path.join(case_dir, d))
+    path = os.path.join(case_dir, "system", "siloDict")
+    text = "\n".join(l for l in open(path).read().splitlines()
+                     if not l.startswith("preset"))
+    with open(path, "w") as f:
+        f.write(text + "\n" + "".join("%s %s;\n" % kv
+                                      for kv in GRADED.items()))
+    assert silomesh.main([case_dir]) == 0
+    run("blockMesh", case_dir, log="log.blockMesh")
+    _, out = run("checkMesh", case_dir, log="log.checkMesh")
+    assert "Mesh OK." in out
+    g = silomesh.read_silo_dict(case_dir)
+    assert int(re.search(r"hexahedra:\s+(\d+)", out).group(1)) \
+        == g.n_cells()
+    boundary = open(os.path.join(case_dir, "constant", "polyMesh",
+                                 "boundary")).read()
+    for name in g.outlet_patches():
+        i = boundary.index(name)
+        assert int(boundary[i:].split("nFaces")[1].split(";")[0]) == 16

@@ -61,6 +61,7 @@ Description
 #include "startupChecks.H"
 #include "outerIterationMonitor.H"
 #include "viscousTransposeTerm.H"
+#include "faceViscosity.H"
 #include "stopSignals.H"
 #include "IFstream.H"
 
