@@ -14,27 +14,12 @@
       : rho*turbulence->nuEff()
     );
 
-    // Its face values: interpolated, or the rheology on the faces
-    // (granularProperties faceViscosity, faceViscosity.H)
-    const surfaceScalarField muEffFace
-    (
-        faceViscosity
-        (
-            granularProps,
-            muEff,
-            dilatancy->active() ? dilatancy->mediumFraction()() : alpha1,
-            mixture,
-            U
-        )
-    );
-
     fvVectorMatrix UEqn
     (
         fvm::ddt(rho, U) + fvm::div(rhoPhi, U)      // inertia
       + MRF.DDt(rho, U)
-      - fvm::laplacian(muEffFace, U)                // div(eta grad U)
-      - viscousTransposeTerm(granularProps, muEff, muEffFace, alpha1, U)
-                                                    // div(eta (grad U)^T)
+      - fvm::laplacian(muEff, U)                    // div(eta grad U)
+      - viscousTransposeTerm(granularProps, muEff, alpha1, U) // div(eta (grad U)^T)
      ==
         fvOptions(rho, U)
     );

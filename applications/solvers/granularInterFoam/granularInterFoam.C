@@ -61,7 +61,6 @@ Description
 #include "startupChecks.H"
 #include "outerIterationMonitor.H"
 #include "viscousTransposeTerm.H"
-#include "faceViscosity.H"
 #include "stopSignals.H"
 #include "IFstream.H"
 

@@ -12,7 +12,6 @@ const Foam::wordList Foam::granularProperties::keywords
 ({
     "bodyForceDirection",
     "viscousTranspose",
-    "faceViscosity",
     "wallFriction",
     "dilatancy"
 });
@@ -23,14 +22,6 @@ Foam::granularProperties::transposeFormNames
     { transposeForm::etaDifference, "etaDifference" },
     { transposeForm::none, "none" },
     { transposeForm::interFoam, "interFoam" },
-});
-
-
-const Foam::Enum<Foam::granularProperties::faceViscosityForm>
-Foam::granularProperties::faceViscosityFormNames
-({
-    { faceViscosityForm::interpolate, "interpolate" },
-    { faceViscosityForm::rheology, "rheology" },
 });
 
 
@@ -50,7 +41,6 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
         )
     ),
     viscousTranspose_(transposeForm::etaDifference),
-    faceViscosity_(faceViscosityForm::interpolate),
     bodyForce_(false),
     bodyForceDirection_(Zero)
 {
@@ -84,24 +74,8 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
         }
         viscousTranspose_ = transposeFormNames[form];
     }
-    if (found("faceViscosity"))
-    {
-        const word form(get<word>("faceViscosity"));
-        if (!faceViscosityFormNames.found(form))
-        {
-            FatalIOErrorInFunction(*this)
-                << "Entry 'faceViscosity' in dictionary " << name()
-                << " = " << form << " is not valid." << nl
-                << "    allowed: " << faceViscosityFormNames << nl
-                << exit(FatalIOError);
-        }
-        faceViscosity_ = faceViscosityFormNames[form];
-    }
-
     Info<< "    viscousTranspose "
-        << transposeFormNames[viscousTranspose_] << nl
-        << "    faceViscosity "
-        << faceViscosityFormNames[faceViscosity_] << nl;
+        << transposeFormNames[viscousTranspose_] << nl;
 }
 
 

@@ -20,12 +20,6 @@ Usage
         // interFoam or none; see viscousTransposeTerm.H
         viscousTranspose   etaDifference;
 
-        // Optional: the grain viscosity on the faces of the stress terms:
-        // interpolate (default: linear interpolation of the cell values)
-        // or rheology (mu(I) evaluated from the face strain rate and
-        // pressure); see faceViscosity.H
-        faceViscosity      interpolate;
-
         // Optional: front/back wall friction (wallFrictionModel.H); none
         // if absent
         wallFriction
@@ -75,14 +69,8 @@ public:
     //- Forms of the explicit viscous transpose term
     enum class transposeForm { etaDifference, interFoam, none };
 
-    //- How the face viscosity of the stress terms is obtained
-    enum class faceViscosityForm { interpolate, rheology };
-
     //- Names of the forms
     static const Enum<transposeForm> transposeFormNames;
-
-    //- Names of the face viscosity forms
-    static const Enum<faceViscosityForm> faceViscosityFormNames;
 
 private:
 
@@ -90,9 +78,6 @@ private:
 
         //- Form of div(eta (grad U)^T)
         transposeForm viscousTranspose_;
-
-        //- Face viscosity of the stress terms
-        faceViscosityForm faceViscosity_;
 
         //- Body-force direction given
         bool bodyForce_;
@@ -126,9 +111,6 @@ public:
 
         //- Form of the explicit viscous transpose term
         transposeForm viscousTranspose() const { return viscousTranspose_; }
-
-        //- Face viscosity of the stress terms
-        faceViscosityForm faceViscosity() const { return faceViscosity_; }
 };
 
 
