@@ -54,18 +54,31 @@ KEYS = {
     "refinementMargin": "graded mesh: width of the fine region beyond the "
                         "openings and above the floor (d)",
     "expansionRatio": "graded mesh: largest size ratio of neighbour cells",
-    "preset": "a preset name (sets the mesh and the time-step controls)",
+    "preset": "coarse, standard, fine, graded8 or graded16 (sets the mesh "
+              "and the time-step controls)",
 }
 GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
                "expansionRatio")
 
-#: Resolution presets: cells across the silo and the time-step controls
-#: (docs/numerics.md).  With the paper's W = 9.375 d the orifice is 6, 8
-#: and 12 cells wide; below about 6 cells it stays on the creeping branch.
+#: Resolution presets: the mesh and the time-step controls
+#: (docs/numerics.md).  With the paper's W = 9.375 d the uniform presets
+#: put 6, 8 and 12 cells across an orifice; below about 6 cells it stays
+#: on the creeping branch.
+#: The graded presets refine only around the openings (n cells across
+#: each orifice, bulk cells of 3.125 d, a margin of 9.375 d, expansion
+#: 1.15): graded8 gives the standard preset's answer in a third of its
+#: time, graded16 halves its error (docs/numerics.md "Orifice-resolving
+#: meshes").
+GRADED_PRESET = dict(bulkCellSize=3.125, refinementMargin=9.375,
+                     expansionRatio=1.15)
 PRESETS = {
     "coarse": dict(cellsAcross=96, maxCo=0.5, maxViscousNo=10),
     "standard": dict(cellsAcross=128, maxCo=0.5, maxViscousNo=5),
     "fine": dict(cellsAcross=192, maxCo=0.5, maxViscousNo=5),
+    "graded8": dict(graded=dict(GRADED_PRESET, orificeCells=8),
+                    maxCo=0.5, maxViscousNo=5),
+    "graded16": dict(graded=dict(GRADED_PRESET, orificeCells=16),
+                     maxCo=0.5, maxViscousNo=5),
 }
 CONTROLS = ("maxCo", "maxViscousNo")
 #: The time-step controls of an explicit graded mesh

@@ -33,6 +33,8 @@ import time
 
 import numpy as np
 
+from .silomesh import PRESETS
+
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__))))
@@ -204,8 +206,7 @@ def main(argv=None):
     ap.add_argument("--wall-friction", type=float, default=None,
                     metavar="F", help="Hele-Shaw wall friction F = 2 mu_w/W_d"
                     " (0: type none)")
-    ap.add_argument("--preset", choices=("coarse", "standard", "fine"),
-                    default="standard")
+    ap.add_argument("--preset", choices=tuple(PRESETS), default="standard")
     ap.add_argument("--cells", type=int, default=None,
                     help="cells across the silo instead of a preset")
     ap.add_argument("--end-time", type=float, default=16.0)

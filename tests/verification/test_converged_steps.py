@@ -12,6 +12,8 @@ outerIterationMonitor.H, docs/numerics.md "Converged steps").
 import os
 import re
 
+import pytest
+
 from foamcase import run
 from verification.test_column_at_rest import make_column, run_column
 
@@ -23,8 +25,22 @@ CONVERGED = {"consistent": "yes", "nOuterCorrectors": 4,
                                  "nu1": {"tolerance": 1e-2, "relTol": 0}}}
 
 
-def test_column_at_rest_converged_steps(case_dir):
-    perr, umax, Ueta = run_column(case_dir, pimple_extra=CONVERGED)
+@pytest.mark.parametrize("stabilisation", [0, 1])
+def test_column_at_rest_converged_steps(case_dir, stabilisation):
+    """With and without both-sides diffusion of the transpose term
+    (granularProperties transposeStabilisation): it cancels in a
+    converged step, so the exact solution is kept."""
+    granular, pimple = None, CONVERGED
+    if stabilisation:
+        # the lagged Laplacian of velocities of 1e-11 keeps U's normalised
+        # residual at round-off level 1e-2: the criteria are p_rgh and eta
+        # here, and the exactness of U is checked below (umax)
+        granular = {"transposeStabilisation": stabilisation}
+        pimple = dict(CONVERGED, residualControl={
+            k: v for k, v in CONVERGED["residualControl"].items()
+            if k != "U"})
+    perr, umax, Ueta = run_column(case_dir, pimple_extra=pimple,
+                                  granular=granular)
     assert perr <= 0.01
     assert umax <= 1e-3 * Ueta
     log = open(os.path.join(case_dir, "log.granularInterFoam")).read()

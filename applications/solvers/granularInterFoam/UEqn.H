@@ -24,6 +24,13 @@
         fvOptions(rho, U)
     );
 
+    // Converged steps: both-sides diffusion of the explicit transpose term
+    // (granularProperties transposeStabilisation, viscousTransposeTerm.H)
+    if (granularProps.transposeStabilisation() > 0)
+    {
+        UEqn += transposeStabilisation(granularProps, muEff, U);
+    }
+
     // Hele-Shaw front/back wall friction, paper Eq. (wall_NS): the implicit
     // sink F p+ U/|U| of the grains (HeleShaw.H); nothing for type none
     if (wallFriction->active())

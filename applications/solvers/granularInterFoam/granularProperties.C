@@ -12,6 +12,7 @@ const Foam::wordList Foam::granularProperties::keywords
 ({
     "bodyForceDirection",
     "viscousTranspose",
+    "transposeStabilisation",
     "wallFriction",
     "dilatancy"
 });
@@ -41,6 +42,7 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
         )
     ),
     viscousTranspose_(transposeForm::etaDifference),
+    transposeStabilisation_(0),
     bodyForce_(false),
     bodyForceDirection_(Zero)
 {
@@ -74,8 +76,34 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
         }
         viscousTranspose_ = transposeFormNames[form];
     }
+    if (found("transposeStabilisation"))
+    {
+        transposeStabilisation_ = granularEntryChecks::readScalar
+        (
+            *this,
+            "transposeStabilisation",
+            granularEntryChecks::range::closed(0, 10)
+        );
+        if
+        (
+            transposeStabilisation_ > 0
+         && viscousTranspose_ != transposeForm::etaDifference
+        )
+        {
+            FatalIOErrorInFunction(*this)
+                << "Entry 'transposeStabilisation' in dictionary " << name()
+                << " = " << transposeStabilisation_ << " needs "
+                << "viscousTranspose etaDifference, not "
+                << transposeFormNames[viscousTranspose_] << "." << nl
+                << "    allowed with "
+                << transposeFormNames[viscousTranspose_] << ": 0" << nl
+                << exit(FatalIOError);
+        }
+    }
+
     Info<< "    viscousTranspose "
-        << transposeFormNames[viscousTranspose_] << nl;
+        << transposeFormNames[viscousTranspose_] << nl
+        << "    transposeStabilisation " << transposeStabilisation_ << nl;
 }
 
 

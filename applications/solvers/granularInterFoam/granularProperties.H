@@ -20,6 +20,12 @@ Usage
         // interFoam or none; see viscousTransposeTerm.H
         viscousTranspose   etaDifference;
 
+        // Optional, for converged steps (PIMPLE nOuterCorrectors > 1):
+        // both-sides diffusion of the explicit transpose term with the
+        // coefficient c |eta_N - eta_P| per face; 0 (default) is off.
+        // See viscousTransposeTerm.H
+        transposeStabilisation 1;
+
         // Optional: front/back wall friction (wallFrictionModel.H); none
         // if absent
         wallFriction
@@ -79,6 +85,9 @@ private:
         //- Form of div(eta (grad U)^T)
         transposeForm viscousTranspose_;
 
+        //- Both-sides diffusion coefficient c of the transpose term
+        scalar transposeStabilisation_;
+
         //- Body-force direction given
         bool bodyForce_;
 
@@ -111,6 +120,12 @@ public:
 
         //- Form of the explicit viscous transpose term
         transposeForm viscousTranspose() const { return viscousTranspose_; }
+
+        //- Both-sides diffusion coefficient c (0: off)
+        scalar transposeStabilisation() const
+        {
+            return transposeStabilisation_;
+        }
 };
 
 

@@ -30,6 +30,16 @@ Description
 
     fvSchemes needs div(etaGradUT) only for the interFoam form.
 
+    transposeStabilisation c > 0 (converged steps)
+        The explicit term, lagged by one outer iteration, is as large as
+        the implicit div(eta grad U) where eta jumps from etaMax to the
+        flowing value, and at viscous numbers nu dt/dx^2 >> 1 the lagged
+        iteration diverges.  Both-sides diffusion adds the same Laplacian
+        implicitly and explicitly,
+            - laplacian(K, U) + laplacian(K, U^k),  K_f = c |eta_N - eta_P|,
+        which damps the lag and cancels when the outer iterations have
+        converged (U = U^k).  docs/numerics.md "Converged steps".
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef viscousTransposeTerm_H
@@ -38,6 +48,10 @@ Description
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "fvcGrad.H"
+#include "fvcSnGrad.H"
+#include "fvcLaplacian.H"
+#include "fvmLaplacian.H"
+#include "fvMatrices.H"
 #include "fvcDiv.H"
 #include "fvcCellReduce.H"
 #include "fvcSurfaceIntegrate.H"
@@ -154,6 +168,23 @@ inline tmp<volVectorField> viscousTransposeTerm
     tres.ref().correctBoundaryConditions();
 
     return tres;
+}
+
+//- The both-sides diffusion of the transpose term (c = 0: nothing)
+inline tmp<fvVectorMatrix> transposeStabilisation
+(
+    const granularProperties& props,
+    const volScalarField& muEff,
+    const volVectorField& U
+)
+{
+    const surfaceScalarField K
+    (
+        "transposeStabilisation",
+        props.transposeStabilisation()
+       *mag(fvc::snGrad(muEff))/U.mesh().deltaCoeffs()
+    );
+    return fvc::laplacian(K, U) - fvm::laplacian(K, U);
 }
 
 } // End namespace Foam
