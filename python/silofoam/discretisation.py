@@ -10,22 +10,41 @@ geometry (150 x 150 d, fill 140 d, W = 9.375 d, and for two orifices
 L = 18.75 d), a preset, the base mu(I) at medium friction with
 etaMax 1800, and no extension; the viscous-number time stepping of the
 presets.  The numbers are the preset rows of docs/accuracy.md (Richardson
-limits of the grid series, measured 2026-12-12).
+limits of the grid series, measured 2026-12-12, revised 2026-12-15 with
+the graded 16-cell level).
 """
 
 import os
 
 from .foamdict import FoamDictError, read
 
+#: Grid limits (Richardson, Q_hat = Q0 - c dx^p, least squares) over the
+#: uniform levels and the graded 16-cell level (docs/accuracy.md).  The
+#: stated uncertainty spans the fits over different level subsets (two
+#: orifices: 58.3 from the 6 uniform levels, 63.2 from the finest 5; one
+#: orifice: 30.9 to 31.6), not only one fit's statistical error: the
+#: observed order falls from 1.0 towards 0.7 with refinement.
+Q0_TWO, DQ0_TWO = 60.1, 3.0
+Q0_ONE, DQ0_ONE = 31.2, 0.4
+
+
+def _row(q, q0, dq0):
+    return (q, round(q / q0 - 1, 3), q0, dq0)
+
+
 #: (orifices, preset): (Q_hat of the preset, relative error, grid limit Q0,
 #: its uncertainty)
 MEASURED = {
-    (2, "coarse"): (43.63, -0.25, 58.3, 0.8),
-    (2, "standard"): (47.52, -0.185, 58.3, 0.8),
-    (2, "fine"): (51.33, -0.12, 58.3, 0.8),
-    (1, "coarse"): (21.74, -0.30, 30.9, 0.2),
-    (1, "standard"): (23.99, -0.22, 30.9, 0.2),
-    (1, "fine"): (26.18, -0.15, 30.9, 0.2),
+    (2, "coarse"): _row(43.63, Q0_TWO, DQ0_TWO),
+    (2, "standard"): _row(47.52, Q0_TWO, DQ0_TWO),
+    (2, "fine"): _row(51.33, Q0_TWO, DQ0_TWO),
+    (2, "graded8"): _row(47.49, Q0_TWO, DQ0_TWO),
+    (2, "graded16"): _row(53.49, Q0_TWO, DQ0_TWO),
+    (1, "coarse"): _row(21.74, Q0_ONE, DQ0_ONE),
+    (1, "standard"): _row(23.99, Q0_ONE, DQ0_ONE),
+    (1, "fine"): _row(26.18, Q0_ONE, DQ0_ONE),
+    (1, "graded8"): _row(23.97, Q0_ONE, DQ0_ONE),
+    (1, "graded16"): _row(27.37, Q0_ONE, DQ0_ONE),
 }
 
 GEOMETRY = {"siloWidth": 150, "siloHeight": 150, "fillHeight": 140,

@@ -101,19 +101,19 @@ def tutorial_copy(tmp_path, name="twoOrifice"):
     return case
 
 
-@pytest.mark.parametrize("name,orifices,rel", [("twoOrifice", 2, -0.185),
-                                               ("singleOrifice", 1, -0.22)])
+@pytest.mark.parametrize("name,orifices,rel", [("twoOrifice", 2, -0.21),
+                                               ("singleOrifice", 1, -0.232)])
 def test_measured_error_of_the_tutorials(tmp_path, name, orifices, rel):
     from silofoam import discretisation
     err = discretisation.measured_error(tutorial_copy(tmp_path, name))
     assert err["relative"] == rel and err["orifices"] == orifices
-    assert err["preset"] == "standard" and err["source"] == "docs/accuracy.md"
+    assert err["preset"] == "graded8" and err["source"] == "docs/accuracy.md"
 
 
 @pytest.mark.parametrize("file,old,new,why", [
     ("system/siloDict", "separation      18.75;", "separation      9.375;",
      "separation = 9.375"),
-    ("system/siloDict", "preset          standard;", "cellsAcross 100;",
+    ("system/siloDict", "preset          graded8;", "cellsAcross 100;",
      "no measured preset"),
     ("constant/transportProperties", "etaMax      1800;", "etaMax      300;",
      "etaMax = 300"),
@@ -146,7 +146,7 @@ def test_flow_rate_reports_the_discretisation_error(tmp_path, capsys):
                 os.path.join(case, "constant"))
     assert flowrate.main([case, "--skip", "10"]) == 0
     out = capsys.readouterr().out
-    assert "statistical error; discretisation error -18.5 % against the " \
-        "grid limit 58.3" in out
+    assert "statistical error; discretisation error -21.0 % against the " \
+        "grid limit 60.1 ± 3.0" in out
     with open(os.path.join(case, "flowRate.json")) as f:
-        assert json.load(f)["discretisation_error"]["relative"] == -0.185
+        assert json.load(f)["discretisation_error"]["relative"] == -0.21
