@@ -10,8 +10,9 @@ Conventions (docs/units.md):
   silo axis; patches ``outletLeft`` and ``outletRight``.  L = 0 is a single
   opening of width 2W, still split into the two patches at the axis
 * every orifice edge must fall on a cell face: W/dx and L/(2 dx) must be
-  whole numbers, dx = siloWidth/cellsAcross.  The fill height is rounded to
-  the nearest cell face and the value used is printed.
+  whole numbers, dx = siloWidth/cellsAcross (graded: L/dx_o, dx_o =
+  W/orificeCells).  The fill height is rounded to the nearest cell face and
+  the value used is printed.
 
 Resolution: a ``preset`` name, an explicit uniform ``cellsAcross N``, or
 an explicit graded mesh (exactly one of the three):
@@ -24,10 +25,12 @@ an explicit graded mesh (exactly one of the three):
   ``expansionRatio`` from one cell to the next, to about ``bulkCellSize``,
   in x and in y separately (a tensor-product multi-block blockMesh:
   all hexahedra, no hanging faces; docs/numerics.md "Orifice-resolving
-  meshes").  A preset fixes N and the
-time-step controls; silomesh writes them to ``system/presetControls``,
-which the tutorials' controlDict includes.  With ``cellsAcross`` the
-standard controls are written.  Measured Q-hat and wall time of each
+  meshes").
+
+A preset fixes the mesh and the time-step controls; silomesh writes the
+controls to ``system/presetControls``, which the tutorials' controlDict
+includes.  With ``cellsAcross`` or explicit graded entries the standard
+controls are written.  Measured Q-hat and wall time of each
 preset: tutorials/silo/README.md.
 
 Run as ``python3 -m silofoam.silomesh CASE`` (the tutorials' Allrun does).

@@ -2,7 +2,8 @@
 
 tutorials/silo/hopper: hopper.geo -> gmsh -> gmshToFoam -> patch types ->
 granularInterFoam to t = 2.  Checks: the mesh is 2-D (one cell thick,
-front/back empty), the run finishes, alpha stays in [0, 1] to 1e-6, grains
+front/back empty) with 8 cells across the outlet (its size field), the
+run finishes, alpha stays in [0, 1] to 1e-6, grains
 leave through the outlet (Q_hat > 0 over t = 1 ... 2) and the mass
 balance of siloFlowRate closes to 1e-6.
 """
@@ -33,6 +34,11 @@ def test_hopper_runs():
     _, out = run("checkMesh", case, log="log.checkMesh")
     assert "Mesh OK" in out
     assert "(1 1 0)" in out or "solution directions" in out.lower()
+    # the outlet size field of hopper.geo: 8 cells across W
+    boundary = open(os.path.join(case, "constant", "polyMesh",
+                                 "boundary")).read()
+    i = boundary.index("outlet")
+    assert int(boundary[i:].split("nFaces")[1].split(";")[0]) >= 8
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
     run("setFields", case, log="log.setFields")
     run("granularInterFoam", case, log="log.granularInterFoam")

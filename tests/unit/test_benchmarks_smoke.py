@@ -18,6 +18,7 @@ BENCH = os.path.join(ROOT, "benchmarks")
 #: script: a text its smoke run must print (its result line)
 EXPECT = {
     "accuracy_study.py": "| 64 | 2.344 |",
+    "accuracy_per_second.py": "| **graded n = 4, PISO** |",
     "cost_extensions.sh": "all ",
     "cost_muI.py": "ratio granularInterFoam/interFoam:",
     "full_drain.sh": "full drain: PASS",
@@ -40,7 +41,8 @@ def smoke(script):
     path = os.path.join(BENCH, script)
     if script.endswith(".py"):
         cmd = [sys.executable, path]
-        if script == "accuracy_study.py":           # run, then table
+        if script in ("accuracy_study.py", "accuracy_per_second.py"):
+            # run, then table
             out = ""
             for mode in ("run", "table"):
                 r = subprocess.run(cmd + [mode, "--smoke"],

@@ -5,10 +5,11 @@ Ws = 150;      // silo width
 H  = 150;      // silo height
 Hh = 60;       // height where the hopper walls meet the vertical walls
 W  = 9.375;    // orifice width
-lc = 2.5;      // cell size
+lc = 2.5;      // cell size in the bulk
+lcO = W/8;     // cell size at the outlet: 8 cells across W (size field below)
 
-Point(1) = {Ws/2 - W/2, 0, 0, lc/2};
-Point(2) = {Ws/2 + W/2, 0, 0, lc/2};
+Point(1) = {Ws/2 - W/2, 0, 0, lcO};
+Point(2) = {Ws/2 + W/2, 0, 0, lcO};
 Point(3) = {Ws, Hh, 0, lc};
 Point(4) = {Ws, H, 0, lc};
 Point(5) = {0, H, 0, lc};
@@ -22,6 +23,22 @@ Line(5) = {5, 6};
 Line(6) = {6, 1};
 Curve Loop(1) = {1, 2, 3, 4, 5, 6};
 Plane Surface(1) = {1};
+
+// Size field: lcO within W/2 of the outlet, growing linearly to lc at 3 W
+// (the grid error of the flow rate is born at the orifice edges:
+// docs/numerics.md "Orifice-resolving meshes")
+Field[1] = Distance;
+Field[1].CurvesList = {1};
+Field[2] = Threshold;
+Field[2].InField = 1;
+Field[2].SizeMin = lcO;
+Field[2].SizeMax = lc;
+Field[2].DistMin = W/2;
+Field[2].DistMax = 3*W;
+Background Field = 2;
+Mesh.MeshSizeExtendFromBoundary = 0;
+Mesh.MeshSizeFromPoints = 0;
+Mesh.MeshSizeFromCurvature = 0;
 
 Mesh.RecombinationAlgorithm = 1;
 Recombine Surface {1};

@@ -1,0 +1,282 @@
+#!/usr/bin/python3
+"""Error against wall time for uniform and graded silo meshes (issue J).
+
+    benchmarks/accuracy_per_second.py run   [--only NAME,...] [--orifices 1|2]
+    benchmarks/accuracy_per_second.py table
+    benchmarks/accuracy_per_second.py run|table --smoke
+
+run: every configuration of CONFIGS that has no result.json yet, serial,
+from an empty case: silomesh, blockMesh, setFields, granularInterFoam and
+siloFlowRate, all inside the timed wall time (benchmarks/_work/
+accuracy_per_second/<silo>/<name>).
+table: collects Q_hat, wall time, steps and cells, the error against the
+grid limit Q0 of python/silofoam/discretisation.py (Richardson over the
+uniform levels and the graded 16-cell level, docs/accuracy.md), marks the
+points on the front (no other point both faster and more accurate), and
+writes docs/accuracy-per-second.md and docs/accuracy-per-second.png.
+
+Configurations: the uniform presets (coarse, standard; fine with
+--only fine), the graded meshes with the presets' viscous-limited PISO,
+and the graded meshes with SIMPLEC, 4 outer iterations and the
+both-sides-diffusion transpose stabilisation (docs/numerics.md).
+
+--smoke: one graded case of 4 orifice cells to t = 1 (fit over
+t >= 0.5) in benchmarks/_work/smoke_accuracy_per_second, table there.
+Wall times depend on the machine's load: run it on an idle machine.
+"""
+
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+WORK = os.path.join(ROOT, "benchmarks", "_work", "accuracy_per_second")
+OUT = os.path.join(ROOT, "docs")
+END, SKIP = 16.0, 8.0
+
+GRADED = "bulkCellSize 3.125;\nrefinementMargin 9.375;\nexpansionRatio 1.15;\n"
+
+#: name: (siloDict resolution lines, time stepping, label)
+#: time stepping: None (the preset's PISO) or (maxDeltaT, nOuterCorrectors)
+#: for SIMPLEC with transposeStabilisation 1
+CONFIGS = {
+    "coarse": ("preset coarse;\n", None, "uniform N = 96 (preset coarse)"),
+    "standard": ("preset standard;\n", None,
+                 "uniform N = 128 (preset standard)"),
+    "fine": ("preset fine;\n", None, "uniform N = 192 (preset fine)"),
+    "graded8": ("preset graded8;\n", None, "graded n = 8, PISO (graded8)"),
+    "graded12": ("orificeCells 12;\n" + GRADED, None, "graded n = 12, PISO"),
+    "graded16": ("preset graded16;\n", None, "graded n = 16, PISO (graded16)"),
+    "graded8_simplec": ("preset graded8;\n", (0.02, 4),
+                        "graded n = 8, SIMPLEC, dt 0.02"),
+    "graded16_simplec": ("preset graded16;\n", (0.01, 4),
+                         "graded n = 16, SIMPLEC, dt 0.01"),
+}
+#: run by default (fine takes half an hour: --only fine)
+DEFAULT = [k for k in CONFIGS if k != "fine"]
+SILOS = {2: "twoOrifice", 1: "singleOrifice"}
+
+
+def _sub(path, pattern, repl):
+    with open(path) as f:
+        text = f.read()
+    new, n = re.subn(pattern, repl, text, flags=re.M)
+    if n != 1:
+        raise RuntimeError("%s: %r matched %d times" % (path, pattern, n))
+    with open(path, "w") as f:
+        f.write(new)
+
+
+def prepare(case, orifices, name):
+    """The tutorial with the configuration's mesh and time stepping."""
+    resolution, stepping, _ = CONFIGS[name]
+    shutil.rmtree(case, ignore_errors=True)
+    src = os.path.join(ROOT, "tutorials", "silo", SILOS[orifices])
+    for d in ("system", "constant", "0.orig"):
+        shutil.copytree(os.path.join(src, d), os.path.join(case, d))
+    _sub(os.path.join(case, "system", "siloDict"), r"^preset\s+\w+;",
+         resolution.rstrip("\n"))
+    ctrl = os.path.join(case, "system", "controlDict")
+    _sub(ctrl, r"^endTime\s+\S+;", "endTime %g;" % END)
+    _sub(ctrl, r"^writeInterval\s+\S+;", "writeInterval %g;" % END)
+    if stepping:
+        dt, nOuter = stepping
+        _sub(ctrl, r"^maxDeltaT\s+\S+;", "maxDeltaT %g;" % dt)
+        sol = os.path.join(case, "system", "fvSolution")
+        _sub(sol, r"^    nOuterCorrectors\s+\d+;",
+             "    nOuterCorrectors    %d;\n    consistent          yes;"
+             % nOuter)
+        _sub(sol, r"^    nCorrectors\s+\d+;", "    nCorrectors         1;")
+        with open(os.path.join(case, "constant", "granularProperties"),
+                  "a") as f:
+            f.write("\ntransposeStabilisation 1;\n")
+
+
+def _run(cmd, case, log):
+    with open(os.path.join(case, log), "w") as f:
+        r = subprocess.run(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT)
+    if r.returncode:
+        raise RuntimeError("%s failed in %s (see %s)"
+                           % (" ".join(cmd), case, log))
+
+
+def run_case(case, orifices, name):
+    prepare(case, orifices, name)
+    start = time.monotonic()
+    _run([sys.executable, "-m", "silofoam.silomesh", "."], case,
+         "log.silomesh")
+    if CONFIGS[name][1] is not None:
+        # SIMPLEC runs without the viscous-number limit
+        _sub(os.path.join(case, "system", "presetControls"),
+             r"^maxViscousNo\s+\S+;\n", "")
+    _run(["blockMesh"], case, "log.blockMesh")
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    _run(["setFields"], case, "log.setFields")
+    _run(["granularInterFoam"], case, "log.granularInterFoam")
+    _run(["siloFlowRate", ".", "--skip", "%g" % SKIP], case,
+         "log.siloFlowRate")
+    wall = time.monotonic() - start
+    with open(os.path.join(case, "flowRate.json")) as f:
+        fr = json.load(f)
+    log = open(os.path.join(case, "log.granularInterFoam")).read()
+    cells = int(re.search(r"nCells: (\d+)",
+                          open(os.path.join(case, "log.blockMesh")).read())
+                .group(1))
+    result = {"name": name, "orifices": orifices, "Q_hat": fr["Q_hat"],
+              "steady": fr["steady"], "wall_s": round(wall, 1),
+              "steps": len(re.findall(r"(?m)^Time = ", log)),
+              "cells": cells}
+    with open(os.path.join(case, "result.json"), "w") as f:
+        json.dump(result, f, indent=1)
+    return result
+
+
+def run(args):
+    names = args.only.split(",") if args.only else DEFAULT
+    for n in names:
+        if n not in CONFIGS:
+            print("unknown configuration %r; allowed: %s"
+                  % (n, ", ".join(CONFIGS)), file=sys.stderr)
+            return 2
+    for orifices in args.orifices:
+        for name in names:
+            case = os.path.join(WORK, SILOS[orifices], name)
+            if os.path.isfile(os.path.join(case, "result.json")):
+                print("kept %s/%s" % (SILOS[orifices], name))
+                continue
+            r = run_case(case, orifices, name)
+            print("%s/%s: Q_hat %.3f, %.0f s, %d steps, %d cells"
+                  % (SILOS[orifices], name, r["Q_hat"], r["wall_s"],
+                     r["steps"], r["cells"]), flush=True)
+    return 0
+
+
+def collect():
+    rows = []
+    for orifices, silo in SILOS.items():
+        for name in CONFIGS:
+            path = os.path.join(WORK, silo, name, "result.json")
+            if os.path.isfile(path):
+                with open(path) as f:
+                    rows.append(json.load(f))
+    return rows
+
+
+def front(rows):
+    """Names of the rows no other row beats in both error and wall time."""
+    best = set()
+    for r in rows:
+        if not any(o["wall_s"] <= r["wall_s"] and o["error"] < r["error"]
+                   or o["wall_s"] < r["wall_s"] and o["error"] <= r["error"]
+                   for o in rows if o is not r):
+            best.add(r["name"])
+    return best
+
+
+def table(args):
+    from silofoam import discretisation as disc
+    q0 = {2: (disc.Q0_TWO, disc.DQ0_TWO), 1: (disc.Q0_ONE, disc.DQ0_ONE)}
+    rows = collect()
+    lines = ["<!-- generated by benchmarks/accuracy_per_second.py table -->",
+             "", "# Error against wall time", "",
+             "Serial, t = 0 … %g from rest, Q̂ over t ≥ %g; wall time from "
+             "the empty case to the number (mesh, fill, run, fit). Error "
+             "against the grid limit Q₀ (docs/accuracy.md). **Bold**: on "
+             "the front (no other point is both faster and more accurate)."
+             % (END, SKIP), ""]
+    summary = {}
+    for orifices, silo in SILOS.items():
+        mine = [r for r in rows if r["orifices"] == orifices]
+        if not mine:
+            continue
+        Q0, dQ0 = q0[orifices]
+        for r in mine:
+            r["error"] = abs(r["Q_hat"] / Q0 - 1)
+        best = front(mine)
+        lines += ["## %s (Q₀ = %.1f ± %.1f)" % (silo, Q0, dQ0), "",
+                  "| configuration | cells | steps | Q̂ | error | wall s |",
+                  "|---|---|---|---|---|---|"]
+        for r in sorted(mine, key=lambda r: r["wall_s"]):
+            label = CONFIGS[r["name"]][2]
+            if r["name"] in best:
+                label = "**%s**" % label
+            lines.append("| %s | %d | %d | %.2f | %.1f %% | %.0f |"
+                         % (label, r["cells"], r["steps"], r["Q_hat"],
+                            100 * r["error"], r["wall_s"]))
+        lines.append("")
+        summary[silo] = mine
+    with open(os.path.join(OUT, "accuracy-per-second.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("\n".join(lines))
+    if summary:
+        plot(summary)
+    return 0
+
+
+def plot(summary):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    for silo, mine in summary.items():
+        for family, marker in (("uniform", "s"), ("graded", "o")):
+            pts = [r for r in mine
+                   if CONFIGS[r["name"]][2].startswith(family)]
+            if pts:
+                ax.loglog([r["wall_s"] for r in pts],
+                          [100 * r["error"] for r in pts], marker,
+                          label="%s, %s" % (silo, family))
+                for r in pts:
+                    ax.annotate(r["name"], (r["wall_s"], 100 * r["error"]),
+                                fontsize=6)
+    for target, t in ((5, 95), (2, 900)):
+        ax.plot([t], [target], "k*")
+    ax.set_xlabel("wall time [s], serial")
+    ax.set_ylabel(r"$|\hat Q - Q_0|/Q_0$ [%]")
+    ax.set_title("stars: issue J's targets (5 % in 95 s, 2 % in 15 min)",
+                 fontsize=8)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(OUT, "accuracy-per-second.png"), dpi=90)
+
+
+def smoke():
+    """A tiny graded case of its own (--smoke)."""
+    global WORK, OUT, END, SKIP
+    WORK = os.path.join(ROOT, "benchmarks", "_work",
+                        "smoke_accuracy_per_second")
+    OUT = WORK
+    os.makedirs(OUT, exist_ok=True)
+    END, SKIP = 1.0, 0.5
+    CONFIGS.clear()
+    CONFIGS["graded4"] = ("orificeCells 4;\n" + GRADED, None,
+                          "graded n = 4, PISO")
+    DEFAULT[:] = ["graded4"]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="accuracy_per_second.py")
+    ap.add_argument("mode", choices=("run", "table"))
+    ap.add_argument("--only", default=None,
+                    help="comma-separated configurations (default: all "
+                    "but fine)")
+    ap.add_argument("--orifices", type=int, choices=(1, 2), default=None,
+                    help="one silo only (default: both)")
+    ap.add_argument("--smoke", action="store_true",
+                    help="one tiny case in benchmarks/_work (see above)")
+    a = ap.parse_args(argv)
+    a.orifices = [a.orifices] if a.orifices else [2, 1]
+    sys.path.insert(0, os.path.join(ROOT, "python"))
+    if a.smoke:
+        smoke()
+        a.orifices = [2]
+    return run(a) if a.mode == "run" else table(a)
+
+
+if __name__ == "__main__":
+    sys.exit(main() or 0)
