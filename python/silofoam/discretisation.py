@@ -85,6 +85,8 @@ def _why_not(case):
     for ext in ("wallFriction", "dilatancy"):
         if gp.get(ext, {}).get("type", "none") != "none":
             return "%s on" % ext
+    if gp.get("transposeStabilisation", 0) != 0:
+        return "transposeStabilisation on"
     try:
         pimple = read(os.path.join(case, "system", "fvSolution")).get(
             "PIMPLE", {})

@@ -119,6 +119,8 @@ def test_measured_error_of_the_tutorials(tmp_path, name, orifices, rel):
      "etaMax = 300"),
     ("system/fvSolution", "nOuterCorrectors    1;", "nOuterCorrectors    3;",
      "time stepping"),
+    ("constant/granularProperties", "\ndilatancy\n",
+     "\ntransposeStabilisation 1;\ndilatancy\n", "transposeStabilisation on"),
 ])
 def test_changed_case_is_not_measured(tmp_path, file, old, new, why):
     from silofoam import discretisation
