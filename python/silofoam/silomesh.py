@@ -203,7 +203,8 @@ class SiloGeometry:
             self._uniform(cellsAcross)
         else:
             self._graded(**graded)
-        self.N = sum(s[2] for s in self.xsegs)
+        self.N = sum(s[2] for s in self.xsegs)      # cells across
+        self.ny = sum(s[2] for s in self.ysegs)     # cells up
         faces = self.y_faces()
         nFill = min(range(1, len(faces)),
                     key=lambda j: abs(faces[j] - fillHeight))
@@ -344,7 +345,7 @@ class SiloGeometry:
         return self._faces(self.ysegs)
 
     def n_cells(self):
-        return self.N * sum(s[2] for s in self.ysegs)
+        return self.N * self.ny
 
     def patch_of_column(self, a, b):
         for name, lo, hi in self.openings:
@@ -355,11 +356,11 @@ class SiloGeometry:
     def block_mesh_dict(self):
         xs = [s[0] for s in self.xsegs] + [self.W]
         ys = [s[0] for s in self.ysegs] + [self.H]
-        nx, ny = len(xs), len(ys)
+        nvx, nvy = len(xs), len(ys)    # vertex columns and rows
         dz = 1.0    # one grain diameter thick: flux = Q of a slab of width d
 
         def v(i, j, k):
-            return (i * ny + j) * 2 + k
+            return (i * nvy + j) * 2 + k
 
         verts = ["    (%.12g %.12g %.12g)" % (x, y, z)
                  for x in xs for y in ys for z in (0.0, dz)]
@@ -381,10 +382,10 @@ class SiloGeometry:
                 "(%d %d %d %d)" % (v(i, 0, 0), v(i + 1, 0, 0),
                                    v(i + 1, 0, 1), v(i, 0, 1)))
             patches.setdefault("atmosphere", []).append(
-                "(%d %d %d %d)" % (v(i, ny - 1, 0), v(i, ny - 1, 1),
-                                   v(i + 1, ny - 1, 1), v(i + 1, ny - 1, 0)))
-        n = nx - 1
-        for j in range(ny - 1):
+                "(%d %d %d %d)" % (v(i, nvy - 1, 0), v(i, nvy - 1, 1),
+                                   v(i + 1, nvy - 1, 1), v(i + 1, nvy - 1, 0)))
+        n = nvx - 1
+        for j in range(nvy - 1):
             patches["walls"].extend([
                 "(%d %d %d %d)" % (v(0, j, 0), v(0, j, 1), v(0, j + 1, 1),
                                    v(0, j + 1, 0)),
@@ -416,14 +417,13 @@ class SiloGeometry:
                 "        );\n    }\n);\n" % (self.W + 1, self.fill))
 
     def summary(self):
-        ny = sum(s[2] for s in self.ysegs)
         if self.graded is None:
             s = ("silo %g d x %g d, %d x %d cells (dx = %g d), fill %g d, "
-                 % (self.W, self.H, self.N, ny, self.dx, self.fill))
+                 % (self.W, self.H, self.N, self.ny, self.dx, self.fill))
         else:
             s = ("silo %g d x %g d, graded %d x %d cells (dx = %g d at the "
                  "orifices, %g d in the bulk, expansion <= %g), fill %g d, "
-                 % (self.W, self.H, self.N, ny, self.dxOrifice, self.dx,
+                 % (self.W, self.H, self.N, self.ny, self.dxOrifice, self.dx,
                     self.graded["expansionRatio"], self.fill))
         if self.n == 1:
             s += "one orifice W = %g d (%d cells)" % (self.w, self.nW)
