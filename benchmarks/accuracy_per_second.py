@@ -158,7 +158,7 @@ def run(args):
 
 def collect():
     rows = []
-    for orifices, silo in SILOS.items():
+    for silo in SILOS.values():
         for name in CONFIGS:
             path = os.path.join(WORK, silo, name, "result.json")
             if os.path.isfile(path):
