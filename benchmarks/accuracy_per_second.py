@@ -137,6 +137,8 @@ def run_case(case, orifices, name):
 
 
 def run(args):
+    if args.smoke:                      # a smoke run keeps nothing of before
+        shutil.rmtree(os.path.join(WORK, SILOS[2]), ignore_errors=True)
     names = args.only.split(",") if args.only else DEFAULT
     for n in names:
         if n not in CONFIGS:
