@@ -16,9 +16,10 @@ points on the front (no other point both faster and more accurate), and
 writes docs/accuracy-per-second.md and docs/accuracy-per-second.png.
 
 Configurations: the uniform presets (coarse, standard; fine with
---only fine), the graded meshes with the presets' viscous-limited PISO,
-and the graded meshes with SIMPLEC, 4 outer iterations and the
-both-sides-diffusion transpose stabilisation (docs/numerics.md).
+--only fine), the graded meshes with the viscous-limited PISO scheme
+(linear face viscosity), and the graded meshes with the converged scheme
+(SIMPLEC, 4 outer iterations, both-sides diffusion, harmonic face
+viscosity; presets fast and accurate; docs/numerics.md).
 
 --smoke: one graded case of 4 orifice cells to t = 1 (fit over
 t >= 0.5) in benchmarks/_work/smoke_accuracy_per_second, table there.
@@ -41,21 +42,20 @@ END, SKIP = 16.0, 8.0
 
 GRADED = "bulkCellSize 3.125;\nrefinementMargin 9.375;\nexpansionRatio 1.15;\n"
 
-#: name: (siloDict resolution lines, time stepping, label)
-#: time stepping: None (the preset's PISO) or (maxDeltaT, nOuterCorrectors)
-#: for SIMPLEC with transposeStabilisation 1
+#: name: (siloDict resolution lines, label); the scheme is the preset's, or
+#: the explicit 'scheme' entry (silomesh.SCHEMES)
 CONFIGS = {
-    "coarse": ("preset coarse;\n", None, "uniform N = 96 (preset coarse)"),
-    "standard": ("preset standard;\n", None,
-                 "uniform N = 128 (preset standard)"),
-    "fine": ("preset fine;\n", None, "uniform N = 192 (preset fine)"),
-    "graded8": ("preset graded8;\n", None, "graded n = 8, PISO (graded8)"),
-    "graded12": ("orificeCells 12;\n" + GRADED, None, "graded n = 12, PISO"),
-    "graded16": ("preset graded16;\n", None, "graded n = 16, PISO (graded16)"),
-    "graded8_simplec": ("preset graded8;\n", (0.02, 4),
-                        "graded n = 8, SIMPLEC, dt 0.02"),
-    "graded16_simplec": ("preset graded16;\n", (0.01, 4),
-                         "graded n = 16, SIMPLEC, dt 0.01"),
+    "coarse": ("preset coarse;\n", "uniform N = 96 (preset coarse)"),
+    "standard": ("preset standard;\n", "uniform N = 128 (preset standard)"),
+    "fine": ("preset fine;\n", "uniform N = 192 (preset fine)"),
+    "graded8": ("preset graded8;\n", "graded n = 8, PISO (graded8)"),
+    "graded12": ("orificeCells 12;\n" + GRADED, "graded n = 12, PISO"),
+    "graded16": ("preset graded16;\n", "graded n = 16, PISO (graded16)"),
+    "fast": ("preset fast;\n", "converged n = 8, dt 0.01 (preset fast)"),
+    "converged12": ("orificeCells 12;\n" + GRADED + "scheme converged;\n",
+                    "converged n = 12, dt 0.01"),
+    "accurate": ("preset accurate;\n",
+                 "converged n = 16, dt 0.01 (preset accurate)"),
 }
 #: run by default (fine takes half an hour: --only fine)
 DEFAULT = [k for k in CONFIGS if k != "fine"]
@@ -73,8 +73,8 @@ def _sub(path, pattern, repl):
 
 
 def prepare(case, orifices, name):
-    """The tutorial with the configuration's mesh and time stepping."""
-    resolution, stepping, _ = CONFIGS[name]
+    """The tutorial with the configuration's mesh and scheme."""
+    resolution = CONFIGS[name][0]
     shutil.rmtree(case, ignore_errors=True)
     src = os.path.join(ROOT, "tutorials", "silo", SILOS[orifices])
     for d in ("system", "constant", "0.orig"):
@@ -84,17 +84,6 @@ def prepare(case, orifices, name):
     ctrl = os.path.join(case, "system", "controlDict")
     _sub(ctrl, r"^endTime\s+\S+;", "endTime %g;" % END)
     _sub(ctrl, r"^writeInterval\s+\S+;", "writeInterval %g;" % END)
-    if stepping:
-        dt, nOuter = stepping
-        _sub(ctrl, r"^maxDeltaT\s+\S+;", "maxDeltaT %g;" % dt)
-        sol = os.path.join(case, "system", "fvSolution")
-        _sub(sol, r"^    nOuterCorrectors\s+\d+;",
-             "    nOuterCorrectors    %d;\n    consistent          yes;"
-             % nOuter)
-        _sub(sol, r"^    nCorrectors\s+\d+;", "    nCorrectors         1;")
-        with open(os.path.join(case, "constant", "granularProperties"),
-                  "a") as f:
-            f.write("\ntransposeStabilisation 1;\n")
 
 
 def _run(cmd, case, log):
@@ -110,10 +99,6 @@ def run_case(case, orifices, name):
     start = time.monotonic()
     _run([sys.executable, "-m", "silofoam.silomesh", "."], case,
          "log.silomesh")
-    if CONFIGS[name][1] is not None:
-        # SIMPLEC runs without the viscous-number limit
-        _sub(os.path.join(case, "system", "presetControls"),
-             r"^maxViscousNo\s+\S+;\n", "")
     _run(["blockMesh"], case, "log.blockMesh")
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
     _run(["setFields"], case, "log.setFields")
@@ -204,7 +189,7 @@ def table(args):
                   "| configuration | cells | steps | Q̂ | error | wall s |",
                   "|---|---|---|---|---|---|"]
         for r in sorted(mine, key=lambda r: r["wall_s"]):
-            label = CONFIGS[r["name"]][2]
+            label = CONFIGS[r["name"]][1]
             if r["name"] in best:
                 label = "**%s**" % label
             lines.append("| %s | %d | %d | %.2f | %.1f %% | %.0f |"
@@ -226,9 +211,10 @@ def plot(summary):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     for silo, mine in summary.items():
-        for family, marker in (("uniform", "s"), ("graded", "o")):
+        for family, marker in (("uniform", "s"), ("graded", "o"),
+                               ("converged", "^")):
             pts = [r for r in mine
-                   if CONFIGS[r["name"]][2].startswith(family)]
+                   if CONFIGS[r["name"]][1].startswith(family)]
             if pts:
                 ax.loglog([r["wall_s"] for r in pts],
                           [100 * r["error"] for r in pts], marker,
@@ -256,9 +242,10 @@ def smoke():
     os.makedirs(OUT, exist_ok=True)
     END, SKIP = 1.0, 0.5
     CONFIGS.clear()
-    CONFIGS["graded4"] = ("orificeCells 4;\n" + GRADED, None,
-                          "graded n = 4, PISO")
-    DEFAULT[:] = ["graded4"]
+    CONFIGS["graded4"] = ("orificeCells 4;\n" + GRADED, "graded n = 4, PISO")
+    CONFIGS["converged4"] = ("orificeCells 4;\n" + GRADED +
+                             "scheme converged;\n", "converged n = 4")
+    DEFAULT[:] = ["graded4", "converged4"]
 
 
 def main(argv=None):

@@ -3,29 +3,32 @@
 siloFlowRate's ± is the fit's statistical error only.  The grid error of the
 presets is far larger (first order in dx, docs/accuracy.md), so each run
 reports it beside the statistical one: measured for the tutorials' silos at
-their presets, "not measured" for anything else.
+their presets, "not measured" for anything else.  The grid limit itself
+is uncertain (± below); the error is quoted against its central value.
 
 A case counts as a measured silo when its siloDict has the tutorial's
 geometry (150 x 150 d, fill 140 d, W = 9.375 d, and for two orifices
 L = 18.75 d), a preset, the base mu(I) at medium friction with
-etaMax 1800, and no extension; the viscous-number time stepping of the
-presets.  The numbers are the preset rows of docs/accuracy.md (Richardson
-limits of the grid series, measured 2026-12-12, revised 2026-12-15 with
-the graded 16-cell level).
+etaMax 1800, and no extension; the preset's scheme (time stepping and
+face viscosity, silomesh.SCHEMES) as silomesh writes it, not overridden.
+The numbers are the preset rows of docs/accuracy.md.
 """
 
 import os
 
+from . import silomesh
 from .foamdict import FoamDictError, read
 
-#: Grid limits (Richardson, Q_hat = Q0 - c dx^p, least squares) over the
-#: uniform levels and the graded 16-cell level (docs/accuracy.md).  The
-#: stated uncertainty spans the fits over different level subsets (two
-#: orifices: 58.3 from the 6 uniform levels, 63.2 from the finest 5; one
-#: orifice: 30.9 to 31.6), not only one fit's statistical error: the
-#: observed order falls from 1.0 towards 0.7 with refinement.
-Q0_TWO, DQ0_TWO = 60.1, 3.0
-Q0_ONE, DQ0_ONE = 31.2, 0.4
+#: Grid limits (docs/accuracy.md, revised 2026-12-15 in session 7).  The
+#: converged-scheme family (graded meshes, harmonic face viscosity; Q_hat
+#: extrapolated to dt -> 0) rises monotonically with the orifice
+#: resolution without reaching an asymptotic range: its finest levels are
+#: lower bounds (two orifices 60.7 at 24 cells, one orifice 31.4 at 16),
+#: first-order extrapolations give 62.3 and 31.8, and the uniform family's
+#: fits over its finest levels 63.2 and 31.6.  The stated uncertainty
+#: spans these estimates; it is not one fit's statistical error.
+Q0_TWO, DQ0_TWO = 62.0, 1.5
+Q0_ONE, DQ0_ONE = 31.8, 0.4
 
 
 def _row(q, q0, dq0):
@@ -35,11 +38,15 @@ def _row(q, q0, dq0):
 #: (orifices, preset): (Q_hat of the preset, relative error, grid limit Q0,
 #: its uncertainty)
 MEASURED = {
+    (2, "fast"): _row(58.00, Q0_TWO, DQ0_TWO),
+    (2, "accurate"): _row(59.34, Q0_TWO, DQ0_TWO),
     (2, "coarse"): _row(43.63, Q0_TWO, DQ0_TWO),
     (2, "standard"): _row(47.52, Q0_TWO, DQ0_TWO),
     (2, "fine"): _row(51.33, Q0_TWO, DQ0_TWO),
     (2, "graded8"): _row(47.49, Q0_TWO, DQ0_TWO),
     (2, "graded16"): _row(53.49, Q0_TWO, DQ0_TWO),
+    (1, "fast"): _row(29.83, Q0_ONE, DQ0_ONE),
+    (1, "accurate"): _row(31.09, Q0_ONE, DQ0_ONE),
     (1, "coarse"): _row(21.74, Q0_ONE, DQ0_ONE),
     (1, "standard"): _row(23.99, Q0_ONE, DQ0_ONE),
     (1, "fine"): _row(26.18, Q0_ONE, DQ0_ONE),
@@ -85,16 +92,20 @@ def _why_not(case):
     for ext in ("wallFriction", "dilatancy"):
         if gp.get(ext, {}).get("type", "none") != "none":
             return "%s on" % ext
-    if gp.get("transposeStabilisation", 0) != 0:
-        return "transposeStabilisation on"
     try:
         pimple = read(os.path.join(case, "system", "fvSolution")).get(
             "PIMPLE", {})
     except (OSError, FoamDictError) as err:
         return str(err)
-    if pimple.get("consistent") in (True, "yes", "on", "true") or \
-            pimple.get("nOuterCorrectors", 1) != 1:
-        return "time stepping other than the presets' (PIMPLE)"
+    # the preset's scheme, as silomesh writes it: nothing overridden
+    scheme = silomesh.SCHEMES[silomesh.PRESETS[silo["preset"]]["scheme"]]
+    for k, v in scheme["numerics"]:
+        if str(gp.get(k, {"faceViscosity": "linear"}.get(k, 0))) != str(v):
+            return "%s = %s, not the preset's %s" % (k, gp.get(k), v)
+    for k, v in scheme["solution"]:
+        if str(pimple.get(k, {"consistent": "no"}.get(k))) != str(v):
+            return "time stepping other than the preset's (PIMPLE %s = %s, " \
+                "not %s)" % (k, pimple.get(k), v)
     return None
 
 

@@ -4,9 +4,9 @@
 
 CASE must use transportModel nonlocalFluidity.  Its latest time is copied
 to CASE/fluidityMap/, where granularInterFoam advances one step with
-writeFields on and ascii output (the original case is not touched), so
-that the model writes fluidityRatio.grains = g/g_loc.  The tool then
-plots log10(g/g_loc) over the grain cells (alpha >= 0.5) to
+writeFields on and ascii output (casecopy.one_step; the original case is
+not touched), so that the model writes fluidityRatio.grains = g/g_loc.
+The tool then plots log10(g/g_loc) over the grain cells (alpha >= 0.5) to
 CASE/fluidityRatio.png and prints the median ratio in three zones: the
 bulk (y > 40 d), near the orifices (within 2 W of an orifice centre, y <
 W) and between the orifices (y < W, more than W/2 from both centres, for
@@ -16,56 +16,13 @@ two orifices).
 import glob
 import os
 import re
-import shutil
-import subprocess
 import sys
 
 import numpy as np
 
+from .casecopy import CaseCopyError, latest_time, one_step
 from .foamfield import read_internal_scalar, read_internal_vector
 from .silomesh import read_silo_dict
-
-
-def _latest_time(case):
-    times = [d for d in os.listdir(case)
-             if re.fullmatch(r"[0-9.e+-]+", d) and d != "0"]
-    if not times:
-        raise SystemExit("fluiditymap: no time directory in %s" % case)
-    return max(times, key=float)
-
-
-def prepare(case):
-    work = os.path.join(case, "fluidityMap")
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
-    t = _latest_time(case)
-    for d in ("system", "constant", t):
-        shutil.copytree(os.path.join(case, d), os.path.join(work, d))
-    ctrl = os.path.join(work, "system", "controlDict")
-    s = open(ctrl).read()
-    for key, val in (("startFrom", "latestTime"), ("stopAt", "writeNow"),
-                     ("writeFormat", "ascii")):
-        s = re.sub(r"(?m)^%s\s+[^;]+;" % key, "%s %s;" % (key, val), s)
-    s = re.sub(r"(?ms)^functions\s*\{.*?^\}", "functions {}", s)
-    open(ctrl, "w").write(s)
-    tp = os.path.join(work, "constant", "transportProperties")
-    s = open(tp).read()
-    if not re.search(r"transportModel\s+nonlocalFluidity;", s):
-        raise SystemExit("fluiditymap: %s does not use nonlocalFluidity"
-                         % case)
-    s, n = re.subn(r"(?m)^(\s+)(xiMax\s+[^;]+;)", r"\1\2\n\1writeFields true;",
-                   s, count=1)
-    open(tp, "w").write(s)
-    return work
-
-
-def run(work):
-    sh = "cd %s && granularInterFoam > log.granularInterFoam 2>&1 && " \
-         "postProcess -func writeCellCentres -latestTime > log.C 2>&1" % work
-    if subprocess.run(sh, shell=True, executable="/bin/bash").returncode:
-        raise SystemExit("fluiditymap: the one-step run failed; see %s"
-                         % os.path.join(work, "log.granularInterFoam"))
-    return _latest_time(work)
 
 
 def zones(case, C, ratio, alpha):
@@ -114,8 +71,16 @@ def main(argv=None):
         print(__doc__, file=sys.stderr)
         return 2
     case = argv[0]
-    work = prepare(case)
-    t = run(work)
+    tp = os.path.join(case, "constant", "transportProperties")
+    if not os.path.isfile(tp) or not re.search(
+            r"transportModel\s+nonlocalFluidity;", open(tp).read()):
+        raise SystemExit("fluiditymap: %s does not use nonlocalFluidity"
+                         % case)
+    work = os.path.join(case, "fluidityMap")
+    try:
+        t = one_step(case, latest_time(case), work)
+    except CaseCopyError as err:
+        raise SystemExit("fluiditymap: %s" % err)
     C = read_internal_vector(os.path.join(work, t, "C"))
     alpha = read_internal_scalar(os.path.join(work, t, "alpha.grains"))
     files = glob.glob(os.path.join(work, t, "fluidityRatio.*"))

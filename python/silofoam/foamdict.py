@@ -4,12 +4,15 @@ It understands what siloFoam's own dictionaries use: ``key value;`` entries
 with numbers, words and strings, ``( ... )`` lists, nested ``{ ... }``
 sub-dictionaries, ``//`` and ``/* */`` comments and the FoamFile header.
 A keyword-level ``$name;`` (merge the sub-dictionary ``name`` of an
-enclosing scope) is expanded; other macros (``$var`` values, ``#include``)
-are not; a file using them is
-refused with a clear error rather than misread.
+enclosing scope) is expanded, and ``#include "file"`` (relative to the
+including file, as OpenFOAM does) merges the file's entries where it
+stands; other macros and directives (``$var`` values, ``#calc``) are not
+understood, and a file using them is refused with a clear error rather
+than misread.
 """
 
 import copy
+import os
 import re
 
 __all__ = ["FoamDictError", "parse", "read"]
@@ -69,7 +72,7 @@ def _parse_list(toks):
     raise FoamDictError("unterminated list")
 
 
-def _parse_dict(toks, top, parents=()):
+def _parse_dict(toks, top, parents=(), base=None):
     out = {}
     for key in toks:
         if key == "}":
@@ -92,6 +95,22 @@ def _parse_dict(toks, top, parents=()):
                 raise FoamDictError("macro %r: no sub-dictionary %r in scope"
                                     % (key, key[1:]))
             continue
+        if key == "#include":
+            name = next(toks, None)
+            if not name or not name.startswith('"') or base is None:
+                raise FoamDictError("#include needs a quoted file name "
+                                    "(and a file to be relative to)")
+            path = os.path.join(base, name[1:-1])
+            try:
+                with open(path) as f:
+                    inc = _parse_dict(iter(_tokens(f.read())), top=True,
+                                      parents=parents + (out,),
+                                      base=os.path.dirname(path))
+            except OSError as err:
+                raise FoamDictError("#include %s: %s" % (name, err)) from None
+            inc.pop("FoamFile", None)
+            out.update(inc)
+            continue
         if key.startswith("#"):
             raise FoamDictError("directive %r is not supported here" % key)
         vals = []
@@ -100,7 +119,7 @@ def _parse_dict(toks, top, parents=()):
                 if vals:
                     raise FoamDictError("bad entry %r" % key)
                 out[key] = _parse_dict(toks, top=False,
-                                       parents=parents + (out,))
+                                       parents=parents + (out,), base=base)
                 break
             if tok == ";":
                 out[key] = vals[0] if len(vals) == 1 else vals
@@ -120,9 +139,10 @@ def _parse_dict(toks, top, parents=()):
     return out
 
 
-def parse(text):
-    """Parse dictionary text into nested Python dicts and lists."""
-    d = _parse_dict(iter(_tokens(text)), top=True)
+def parse(text, base=None):
+    """Parse dictionary text into nested Python dicts and lists; #include
+    paths are relative to the folder base."""
+    d = _parse_dict(iter(_tokens(text)), top=True, base=base)
     d.pop("FoamFile", None)
     return d
 
@@ -131,6 +151,6 @@ def read(path):
     """Read and parse an OpenFOAM dictionary file."""
     with open(path) as f:
         try:
-            return parse(f.read())
+            return parse(f.read(), base=os.path.dirname(os.path.abspath(path)))
         except FoamDictError as err:
             raise FoamDictError("%s: %s" % (path, err)) from None

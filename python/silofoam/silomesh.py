@@ -27,10 +27,14 @@ an explicit graded mesh (exactly one of the three):
   all hexahedra, no hanging faces; docs/numerics.md "Orifice-resolving
   meshes").
 
-A preset fixes the mesh and the time-step controls; silomesh writes the
-controls to ``system/presetControls``, which the tutorials' controlDict
-includes.  With ``cellsAcross`` or explicit graded entries the standard
-controls are written.  Measured Q-hat and wall time of each
+A preset fixes the mesh, the time stepping and the face viscosity (its
+``scheme``, SCHEMES below); silomesh writes them to
+``system/presetControls`` (included by controlDict),
+``system/presetSolution`` (included in fvSolution's PIMPLE) and
+``system/presetNumerics`` (included by constant/granularProperties).
+With ``cellsAcross`` or explicit graded entries the optional ``scheme``
+entry picks viscousLimit (default: the standard preset's controls) or
+converged (the fast preset's).  Measured Q-hat and wall time of each
 preset: tutorials/silo/README.md.
 
 Run as ``python3 -m silofoam.silomesh CASE`` (the tutorials' Allrun does).
@@ -57,16 +61,23 @@ KEYS = {
     "refinementMargin": "graded mesh: width of the fine region beyond the "
                         "openings and above the floor (d)",
     "expansionRatio": "graded mesh: largest size ratio of neighbour cells",
-    "preset": "coarse, standard, fine, graded8 or graded16 (sets the mesh "
-              "and the time-step controls)",
+    "preset": "fast, accurate, coarse, standard, fine, graded8 or graded16 "
+              "(sets the mesh, the time stepping and the face viscosity)",
+    "scheme": "viscousLimit or converged: the time stepping of an explicit "
+              "mesh (cellsAcross or the graded entries; a preset sets its "
+              "own)",
 }
 GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
                "expansionRatio")
 
-#: Resolution presets: the mesh and the time-step controls
-#: (docs/numerics.md).  With the paper's W = 9.375 d the uniform presets
-#: put 6, 8 and 12 cells across an orifice; below about 6 cells it stays
-#: on the creeping branch.
+#: Resolution presets: the mesh, the scheme and the time-step controls
+#: (docs/numerics.md, docs/accuracy.md).  fast and accurate (graded,
+#: converged scheme, harmonic face viscosity) are the ones to use: fast is
+#: 6.5 % below the two-orifice grid limit in 85 s serial, accurate 4.3 %
+#: in about 4 minutes on 2 cores.  The viscous-limit presets stay
+#: selectable for comparison.  With the paper's W = 9.375 d the uniform
+#: presets put 6, 8 and 12 cells across an orifice; below about 6 cells
+#: it stays on the creeping branch.
 #: The graded presets refine only around the openings (n cells across
 #: each orifice, bulk cells of 3.125 d, a margin of 9.375 d, expansion
 #: 1.15): graded8 gives the standard preset's answer in a third of its
@@ -74,18 +85,44 @@ GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
 #: meshes").
 GRADED_PRESET = dict(bulkCellSize=3.125, refinementMargin=9.375,
                      expansionRatio=1.15)
-PRESETS = {
-    "coarse": dict(cellsAcross=96, maxCo=0.5, maxViscousNo=10),
-    "standard": dict(cellsAcross=128, maxCo=0.5, maxViscousNo=5),
-    "fine": dict(cellsAcross=192, maxCo=0.5, maxViscousNo=5),
-    "graded8": dict(graded=dict(GRADED_PRESET, orificeCells=8),
-                    maxCo=0.5, maxViscousNo=5),
-    "graded16": dict(graded=dict(GRADED_PRESET, orificeCells=16),
-                     maxCo=0.5, maxViscousNo=5),
+#: The numerical schemes a preset selects (docs/numerics.md):
+#: - viscousLimit: PISO (one outer iteration, 3 pressure correctors), dt
+#:   bound by maxViscousNo, eta interpolated linearly to the faces;
+#: - converged: SIMPLEC (consistent, 4 outer iterations, 1 corrector), the
+#:   transpose term with both-sides diffusion, the harmonic face viscosity
+#:   between grain cells and dt = maxDeltaT (maxViscousNo off).
+#: Each is written to system/presetSolution (fvSolution PIMPLE) and
+#: system/presetNumerics (granularProperties).
+SCHEMES = {
+    "viscousLimit": {
+        "solution": [("momentumPredictor", "yes"), ("nOuterCorrectors", 1),
+                     ("nCorrectors", 3)],
+        "numerics": [("faceViscosity", "linear"),
+                     ("transposeStabilisation", 0)]},
+    "converged": {
+        "solution": [("momentumPredictor", "yes"), ("nOuterCorrectors", 4),
+                     ("nCorrectors", 1), ("consistent", "yes")],
+        "numerics": [("faceViscosity", "harmonic"),
+                     ("transposeStabilisation", 1)]},
 }
-CONTROLS = ("maxCo", "maxViscousNo")
-#: The time-step controls of an explicit graded mesh
-GRADED_CONTROLS = "standard"
+_VISCOUS = dict(scheme="viscousLimit", maxCo=0.5, maxDeltaT=0.05)
+_CONVERGED = dict(scheme="converged", maxCo=0.5)
+PRESETS = {
+    "fast": dict(_CONVERGED, graded=dict(GRADED_PRESET, orificeCells=8),
+                 maxDeltaT=0.0125),
+    "accurate": dict(_CONVERGED, graded=dict(GRADED_PRESET, orificeCells=16),
+                     maxDeltaT=0.0075),
+    "coarse": dict(_VISCOUS, cellsAcross=96, maxViscousNo=10),
+    "standard": dict(_VISCOUS, cellsAcross=128, maxViscousNo=5),
+    "fine": dict(_VISCOUS, cellsAcross=192, maxViscousNo=5),
+    "graded8": dict(_VISCOUS, graded=dict(GRADED_PRESET, orificeCells=8),
+                    maxViscousNo=5),
+    "graded16": dict(_VISCOUS, graded=dict(GRADED_PRESET, orificeCells=16),
+                     maxViscousNo=5),
+}
+CONTROLS = ("scheme", "maxCo", "maxDeltaT", "maxViscousNo")
+#: The time stepping of an explicit mesh, per scheme
+EXPLICIT_CONTROLS = {"viscousLimit": "standard", "converged": "fast"}
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
   siloFoam: written by silofoam.silomesh from system/siloDict; do not edit
@@ -447,13 +484,14 @@ def read_silo_dict(case):
         raise GeometryError("%s: unknown entry '%s'; allowed: %s"
                             % (path, unknown[0], ", ".join(sorted(KEYS))))
     for k in KEYS:
-        if k not in d and k not in ("separation", "preset", "cellsAcross") \
+        if k not in d and k not in ("separation", "preset", "cellsAcross",
+                                    "scheme") \
                 and k not in GRADED_KEYS:
             raise GeometryError("%s: missing entry '%s' (%s)"
                                 % (path, k, KEYS[k]))
     controls = resolution(d, path)
-    args = {k: d[k] for k in KEYS if k in d and k != "preset"
-            and k != "cellsAcross" and k not in GRADED_KEYS}
+    args = {k: d[k] for k in KEYS if k in d and k not in
+            ("preset", "cellsAcross", "scheme") and k not in GRADED_KEYS}
     if "graded" in controls:
         args["graded"] = controls["graded"]
     else:
@@ -481,14 +519,23 @@ def resolution(d, source="siloDict"):
         if name not in PRESETS:
             raise GeometryError("%s: entry 'preset' = %r; allowed: %s"
                                 % (source, name, ", ".join(PRESETS)))
+        if "scheme" in d:
+            raise GeometryError("%s: entry 'scheme' with 'preset %s': the "
+                                "preset sets its scheme (%s); give 'scheme' "
+                                "only with cellsAcross or the graded entries"
+                                % (source, name, PRESETS[name]["scheme"]))
         return dict(PRESETS[name], preset=name)
+    scheme = d.get("scheme", "viscousLimit")
+    if scheme not in SCHEMES:
+        raise GeometryError("%s: entry 'scheme' = %r; allowed: %s"
+                            % (source, scheme, ", ".join(SCHEMES)))
+    controls = {k: v for k, v in PRESETS[EXPLICIT_CONTROLS[scheme]].items()
+                if k in CONTROLS}
     if graded:
         missing = [k for k in GRADED_KEYS if k not in d]
         if missing:
             raise GeometryError("%s: graded mesh: missing entry '%s' (%s)"
                                 % (source, missing[0], KEYS[missing[0]]))
-        controls = {k: v for k, v in PRESETS[GRADED_CONTROLS].items()
-                    if k in CONTROLS}
         return dict(controls, graded={k: d[k] for k in GRADED_KEYS},
                     preset="custom")
     if "cellsAcross" not in d:
@@ -496,8 +543,7 @@ def resolution(d, source="siloDict"):
                             "(%s) or the graded entries (%s)"
                             % (source, KEYS["preset"], KEYS["cellsAcross"],
                                ", ".join(GRADED_KEYS)))
-    return dict(PRESETS["standard"], cellsAcross=d["cellsAcross"],
-                preset="custom")
+    return dict(controls, cellsAcross=d["cellsAcross"], preset="custom")
 
 
 def preset_controls(controls):
@@ -509,21 +555,48 @@ def preset_controls(controls):
     else:
         lines = ["// preset %s: %d cells across the silo\n"
                  % (controls["preset"], controls["cellsAcross"])]
+    lines.append("// scheme %s (docs/numerics.md)\n" % controls["scheme"])
     lines.append("maxCo           %g;\n" % controls["maxCo"])
     lines.append("maxAlphaCo      %g;\n" % controls["maxCo"])
-    lines.append("// Viscous number nu dt/dx^2 (docs/numerics.md)\n")
-    lines.append("maxViscousNo    %g;\n" % controls["maxViscousNo"])
+    lines.append("maxDeltaT       %g;\n" % controls["maxDeltaT"])
+    if "maxViscousNo" in controls:
+        lines.append("// Viscous number nu dt/dx^2 (docs/numerics.md)\n")
+        lines.append("maxViscousNo    %g;\n" % controls["maxViscousNo"])
+    else:
+        lines.append("// no maxViscousNo: the step is set by maxDeltaT and "
+                     "maxCo\n")
     return HEADER % "presetControls" + "".join(lines)
+
+
+def _entries(pairs):
+    return "".join("%-15s %s;\n" % (k, v) for k, v in pairs)
+
+
+def preset_solution(controls):
+    """Text of system/presetSolution (included in fvSolution's PIMPLE)."""
+    return (HEADER % "presetSolution"
+            + "// preset %s, scheme %s\n" % (controls["preset"],
+                                             controls["scheme"])
+            + _entries(SCHEMES[controls["scheme"]]["solution"]))
+
+
+def preset_numerics(controls):
+    """Text of system/presetNumerics (included by granularProperties)."""
+    return (HEADER % "presetNumerics"
+            + "// preset %s, scheme %s\n" % (controls["preset"],
+                                             controls["scheme"])
+            + _entries(SCHEMES[controls["scheme"]]["numerics"]))
 
 
 def write_case_dicts(case):
     geo = read_silo_dict(case)
-    with open(os.path.join(case, "system", "presetControls"), "w") as f:
-        f.write(preset_controls(geo.controls))
-    with open(os.path.join(case, "system", "blockMeshDict"), "w") as f:
-        f.write(geo.block_mesh_dict())
-    with open(os.path.join(case, "system", "setFieldsDict"), "w") as f:
-        f.write(geo.set_fields_dict())
+    for name, text in (("presetControls", preset_controls(geo.controls)),
+                       ("presetSolution", preset_solution(geo.controls)),
+                       ("presetNumerics", preset_numerics(geo.controls)),
+                       ("blockMeshDict", geo.block_mesh_dict()),
+                       ("setFieldsDict", geo.set_fields_dict())):
+        with open(os.path.join(case, "system", name), "w") as f:
+            f.write(text)
     return geo
 
 

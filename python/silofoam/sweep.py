@@ -33,7 +33,7 @@ import time
 
 import numpy as np
 
-from .silomesh import PRESETS
+from .silomesh import PRESETS, write_case_dicts
 
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(
@@ -121,6 +121,9 @@ def make_case(case, tutorial, key, value, args):
         os.makedirs(swept)
         for name in MODEL_FILES:
             shutil.copy(os.path.join(case, "constant", name), swept)
+    # the preset's files now (the run writes them again): a bad siloDict
+    # stops the set-up, not a queued job
+    write_case_dicts(case)
 
 
 def _set_block(path, name, body):

@@ -95,32 +95,37 @@ def tutorial_copy(tmp_path, name="twoOrifice"):
     import shutil
     from conftest import ROOT
     case = str(tmp_path / name)
+    from silofoam import silomesh
     for sub in ("system", "constant"):
         shutil.copytree(os.path.join(ROOT, "tutorials", "silo", name, sub),
                         os.path.join(case, sub))
+    silomesh.write_case_dicts(case)     # the preset files, as Allrun does
     return case
 
 
-@pytest.mark.parametrize("name,orifices,rel", [("twoOrifice", 2, -0.21),
-                                               ("singleOrifice", 1, -0.232)])
-def test_measured_error_of_the_tutorials(tmp_path, name, orifices, rel):
+@pytest.mark.parametrize("name,orifices", [("twoOrifice", 2),
+                                           ("singleOrifice", 1)])
+def test_measured_error_of_the_tutorials(tmp_path, name, orifices):
     from silofoam import discretisation
     err = discretisation.measured_error(tutorial_copy(tmp_path, name))
-    assert err["relative"] == rel and err["orifices"] == orifices
-    assert err["preset"] == "graded8" and err["source"] == "docs/accuracy.md"
+    q, rel, q0, _ = discretisation.MEASURED[(orifices, "accurate")]
+    assert err["relative"] == rel == round(q / q0 - 1, 3)
+    assert err["orifices"] == orifices
+    assert err["preset"] == "accurate" and err["source"] == "docs/accuracy.md"
 
 
 @pytest.mark.parametrize("file,old,new,why", [
     ("system/siloDict", "separation      18.75;", "separation      9.375;",
      "separation = 9.375"),
-    ("system/siloDict", "preset          graded8;", "cellsAcross 100;",
+    ("system/siloDict", "preset          accurate;", "cellsAcross 100;",
      "no measured preset"),
     ("constant/transportProperties", "etaMax      1800;", "etaMax      300;",
      "etaMax = 300"),
-    ("system/fvSolution", "nOuterCorrectors    1;", "nOuterCorrectors    3;",
-     "time stepping"),
-    ("constant/granularProperties", "\ndilatancy\n",
-     "\ntransposeStabilisation 1;\ndilatancy\n", "transposeStabilisation on"),
+    ("system/fvSolution", '#include "presetSolution"',
+     '#include "presetSolution"\n    nOuterCorrectors 3;', "time stepping"),
+    ("constant/granularProperties", '#include "../system/presetNumerics"',
+     '#include "../system/presetNumerics"\nfaceViscosity linear;',
+     "faceViscosity = linear"),
 ])
 def test_changed_case_is_not_measured(tmp_path, file, old, new, why):
     from silofoam import discretisation
@@ -146,9 +151,12 @@ def test_flow_rate_reports_the_discretisation_error(tmp_path, capsys):
     shutil.copy(os.path.join(ROOT, "tutorials", "silo", "twoOrifice",
                              "constant", "transportProperties"),
                 os.path.join(case, "constant"))
+    from silofoam import discretisation
     assert flowrate.main([case, "--skip", "10"]) == 0
     out = capsys.readouterr().out
-    assert "statistical error; discretisation error -21.0 % against the " \
-        "grid limit 60.1 ± 3.0" in out
+    _, rel, q0, dq0 = discretisation.MEASURED[(2, "accurate")]
+    assert "statistical error; discretisation error %+.1f %% against the " \
+        "grid limit %.1f ± %.1f (preset accurate" % (100 * rel, q0, dq0) \
+        in out
     with open(os.path.join(case, "flowRate.json")) as f:
-        assert json.load(f)["discretisation_error"]["relative"] == -0.21
+        assert json.load(f)["discretisation_error"]["relative"] == rel

@@ -189,3 +189,56 @@ def test_blockmesh_of_graded_dict(case_dir, tutorial, nOrifices):
     for name in g.outlet_patches():
         i = boundary.index(name)
         assert int(boundary[i:].split("nFaces")[1].split(";")[0]) == 16
+
+
+@pytest.mark.parametrize("lines,text", [
+    ("preset fast;\nscheme converged;\n", "entry 'scheme' with 'preset fast'"),
+    ("cellsAcross 128;\nscheme piso;\n", "entry 'scheme' = 'piso'; allowed: "
+     "viscousLimit, converged"),
+])
+def test_bad_scheme_is_refused(case_dir, lines, text):
+    test_graded_dict_combinations_are_refused(case_dir, lines, text)
+
+
+@pytest.mark.parametrize("lines,scheme", [
+    ("preset fast;\n", "converged"),
+    ("preset standard;\n", "viscousLimit"),
+    ("cellsAcross 128;\nscheme converged;\n", "converged"),
+    ("cellsAcross 128;\n", "viscousLimit"),
+])
+def test_scheme_files(case_dir, lines, scheme):
+    """silomesh writes the preset's (or the explicit scheme's) controls,
+    PIMPLE entries and numerics; the tutorials' dictionaries read them
+    through #include (foamdict follows it as OpenFOAM does)."""
+    import os
+    import shutil
+    from silofoam import foamdict, silomesh
+    from conftest import ROOT
+    src = os.path.join(ROOT, "tutorials", "silo", "twoOrifice")
+    for d in ("system", "constant"):
+        shutil.copytree(os.path.join(src, d), os.path.join(case_dir, d))
+    path = os.path.join(case_dir, "system", "siloDict")
+    text = "\n".join(l for l in open(path).read().splitlines()
+                     if not l.startswith("preset"))
+    with open(path, "w") as f:
+        f.write(text + "\n" + lines)
+    silomesh.write_case_dicts(case_dir)
+    ctrl = foamdict.read(os.path.join(case_dir, "system", "presetControls"))
+    pimple = foamdict.read(os.path.join(case_dir, "system",
+                                        "fvSolution"))["PIMPLE"]
+    gp = foamdict.read(os.path.join(case_dir, "constant",
+                                    "granularProperties"))
+    if scheme == "converged":
+        assert "maxViscousNo" not in ctrl and ctrl["maxDeltaT"] <= 0.0125
+        assert pimple["nOuterCorrectors"] == 4 and \
+            pimple["consistent"] == "yes" and pimple["nCorrectors"] == 1
+        assert gp["faceViscosity"] == "harmonic"
+        assert gp["transposeStabilisation"] == 1
+    else:
+        assert ctrl["maxViscousNo"] == 5 and ctrl["maxDeltaT"] == 0.05
+        assert pimple["nOuterCorrectors"] == 1 and pimple["nCorrectors"] == 3
+        assert "consistent" not in pimple
+        assert gp["faceViscosity"] == "linear"
+        assert gp["transposeStabilisation"] == 0
+    assert pimple["nNonOrthogonalCorrectors"] == 0
+    assert gp["dilatancy"] == {"type": "none"}

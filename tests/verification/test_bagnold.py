@@ -13,7 +13,9 @@ the pressure is lithostatic, p = rho g cos(theta) (h - y), and
 Gravity along the slope is applied as the explicit body force of
 granularInterFoam (bodyForceDirection), so p_rgh stays periodic.
 
-Checks: RMS(u - u_exact)/u_surface <= 0.02 over the grain cells and
+Checks, for both face interpolations of eta (granularProperties
+faceViscosity linear and harmonic): RMS(u - u_exact)/u_surface <= 0.02
+over the grain cells and
 max|p - p_exact| <= 1 % of rho g cos(theta) h.
 """
 
@@ -21,6 +23,7 @@ import math
 import os
 
 import numpy as np
+import pytest
 
 from conftest import MEDIUM
 from foamcase import block_box, read_internal_scalar, read_internal_vector
@@ -43,7 +46,7 @@ def bagnold(y, c=MEDIUM, tan=TAN_THETA, h=H_GRAIN):
     return u, p
 
 
-def make_bagnold_case(path):
+def make_bagnold_case(path, face_viscosity="linear"):
     theta = math.atan(TAN_THETA)
     g = (math.sin(theta), -math.cos(theta), 0.0)
     patches = {
@@ -64,7 +67,8 @@ def make_bagnold_case(path):
                block_box(1, NY, 1, 10.0, H_DOMAIN, 1.0, patches))
     write_dict(os.path.join(path, "system", "controlDict"),
                control(END, 1e-3, END / 3, 0.1))
-    write_common(path, g, granular={"bodyForceDirection": "(1 0 0)"},
+    write_common(path, g, granular={"bodyForceDirection": "(1 0 0)",
+                                    "faceViscosity": face_viscosity},
                  pimple_extra={"pRefPoint": "(5 %r 0.5)" % (H_DOMAIN - 0.1),
                                "pRefValue": 0})
     wall = {"type": "noSlip"}
@@ -88,8 +92,9 @@ def latest_time(path):
     return max(times, key=float)
 
 
-def test_bagnold_profile(case_dir):
-    make_bagnold_case(case_dir)
+@pytest.mark.parametrize("face_viscosity", ["linear", "harmonic"])
+def test_bagnold_profile(case_dir, face_viscosity):
+    make_bagnold_case(case_dir, face_viscosity)
     run("granularInterFoam", case_dir, log="log.granularInterFoam")
     t = latest_time(case_dir)
     assert abs(float(t) - END) < 1e-6

@@ -14,16 +14,25 @@ With interFoam's form of div(eta (grad U)^T) both fail (docs/numerics.md):
 a spurious circulation |U| ~ 3e-4 carries 6 % of the weight on the walls.
 The second test runs that form and checks the defect is still detected, so
 the check itself can fail.
+
+siloWallLoads on the same column (t = 20): the side walls of a column at
+rest carry none of its weight, so the Janssen fit must give the
+lithostatic column, K = 1 within 1 % and K mu_w below 0.005, with the
+wall normal stress at the bottom within 1 % of rho g h.  With interFoam's
+form the wall shear of the circulation shows as K mu_w > 0.005 or a
+bottom stress more than 1 % below lithostatic.
 """
 
 
 import os
 
 import numpy as np
+import pytest
 
 from conftest import MEDIUM
 from foamcase import block_box, read_internal_scalar, read_internal_vector
 from foamcase import run, write_dict
+from silofoam import walls
 from solvercase import control, fill_fields, write_common
 from verification.test_bagnold import latest_time
 
@@ -85,16 +94,31 @@ def run_column(case_dir, granular=None, pimple_extra=None):
     return perr, umax, Ueta
 
 
+def wall_loads(case_dir):
+    res = walls.analyse(case_dir, skip=END)
+    j = res["janssen"]
+    print("column wall loads: K = %.4f, K mu_w = %.4g, bottom/lithostatic "
+          "%.4f" % (j["K"], j["K_mu_w"],
+                    res["sigma_n_over_lithostatic_at_bottom"]))
+    return j, res["sigma_n_over_lithostatic_at_bottom"]
+
+
 def test_column_at_rest(case_dir):
     perr, umax, Ueta = run_column(case_dir)
     assert perr <= 0.01
     assert umax <= 1e-3 * Ueta
+    fit, bottom = wall_loads(case_dir)
+    assert fit["K"] == pytest.approx(1.0, abs=0.01)
+    assert abs(fit["K_mu_w"]) < 0.005
+    assert bottom == pytest.approx(1.0, abs=0.01)
 
 
 def test_column_interFoam_stress_form_is_caught(case_dir):
     perr, umax, Ueta = run_column(case_dir, granular={
         "viscousTranspose": "interFoam"})
     assert perr > 0.01 or umax > 1e-3 * Ueta
+    fit, bottom = wall_loads(case_dir)
+    assert fit["K_mu_w"] > 0.005 or bottom < 0.99
 
 
 def test_write_fields_option(case_dir):

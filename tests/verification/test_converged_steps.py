@@ -1,7 +1,8 @@
 """The converged-step mode (PIMPLE consistent yes, nOuterCorrectors > 1;
 outerIterationMonitor.H, docs/numerics.md "Converged steps").
 
-- The grain column at rest keeps its exact solution (lithostatic p, u = 0)
+- The grain column at rest keeps its exact solution (lithostatic p, u = 0),
+  with the linear and the harmonic face viscosity,
   with SIMPLEC coupling at dt = 0.05, a viscous number etaMax dt/dx^2 of
   90, under the same tolerances as tests/verification/test_column_at_rest.
 - Every step logs its outer iterations and final residuals.
@@ -25,17 +26,19 @@ CONVERGED = {"consistent": "yes", "nOuterCorrectors": 4,
                                  "nu1": {"tolerance": 1e-2, "relTol": 0}}}
 
 
-@pytest.mark.parametrize("stabilisation", [0, 1])
-def test_column_at_rest_converged_steps(case_dir, stabilisation):
+@pytest.mark.parametrize("stabilisation,face", [(0, "linear"), (1, "linear"),
+                                               (1, "harmonic")])
+def test_column_at_rest_converged_steps(case_dir, stabilisation, face):
     """With and without both-sides diffusion of the transpose term
     (granularProperties transposeStabilisation): it cancels in a
-    converged step, so the exact solution is kept."""
-    granular, pimple = None, CONVERGED
+    converged step, so the exact solution is kept; also with the
+    harmonic face viscosity of the converged presets."""
+    granular, pimple = {"faceViscosity": face}, CONVERGED
     if stabilisation:
         # the lagged Laplacian of velocities of 1e-11 keeps U's normalised
         # residual at round-off level 1e-2: the criteria are p_rgh and eta
         # here, and the exactness of U is checked below (umax)
-        granular = {"transposeStabilisation": stabilisation}
+        granular["transposeStabilisation"] = stabilisation
         pimple = dict(CONVERGED, residualControl={
             k: v for k, v in CONVERGED["residualControl"].items()
             if k != "U"})

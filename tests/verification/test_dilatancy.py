@@ -19,12 +19,19 @@ Checks:
   keeps the medium filled);
 * the free surface (alpha = half its bulk value) is at 22.7 d within
   1.5 cells;
-* phiG = 0 gives the incompressible result to round-off (measured: 0).
+* phiG = 0 gives the incompressible result to round-off (measured: 0);
+* divergenceSign paper (the paper's div(U) = +(1/rho) Drho/Dt): the
+  source compacts the sheared layer instead of dilating it, alpha runs
+  past 1 and the guard stops the run (measured: alpha = 1.0105 at
+  t = 2.76), and the log reports the grain mass the form destroys
+  (about -1.2 per unit time just before, 0.6 % of the layer); the
+  mass-conserving run logs nothing of the kind.
 """
 
 import glob
 import math
 import os
+import re
 
 import numpy as np
 
@@ -140,9 +147,26 @@ def test_dilating_chute(case_dir):
                                y_surf, h_exact))
     assert balance <= 1e-8
     assert drift <= 1e-8
+    log = open(os.path.join(case_dir, "log.granularInterFoam")).read()
+    assert "grain mass created" not in log
     assert phi_err <= 0.01
     assert medium_err <= 0.02
     assert abs(y_surf - h_exact) <= 1.5 * dy
+
+
+def test_paper_sign_compacts_and_is_stopped(case_dir):
+    dil = dict(linear(PHI_G), divergenceSign="paper")
+    make_open_chute(case_dir, dil, end=100.0)
+    rc, log = run("granularInterFoam", case_dir, log="log.granularInterFoam",
+                  check=False)
+    assert rc != 0
+    assert "Numerical trouble" in log and "alpha.grains" in log
+    created = [float(x) for x in re.findall(
+        r"divergenceSign paper: grain mass created (\S+) per unit time",
+        log)]
+    print("paper sign: stopped after %d steps; mass created, last: %.3g"
+          % (len(created), created[-1]))
+    assert len(created) > 10 and created[-1] < -0.1
 
 
 def test_zero_phi_g_is_incompressible(case_dir):

@@ -14,12 +14,16 @@
       : rho*turbulence->nuEff()
     );
 
+    // Its face values (granularProperties faceViscosity, faceViscosity.H)
+    const surfaceScalarField muEffFace(faceViscosity(granularProps, muEff, alpha1));
+
     fvVectorMatrix UEqn
     (
         fvm::ddt(rho, U) + fvm::div(rhoPhi, U)      // inertia
       + MRF.DDt(rho, U)
-      - fvm::laplacian(muEff, U)                    // div(eta grad U)
-      - viscousTransposeTerm(granularProps, muEff, alpha1, U) // div(eta (grad U)^T)
+      - fvm::laplacian(muEffFace, U)                // div(eta grad U)
+      - viscousTransposeTerm(granularProps, muEff, muEffFace, alpha1, U)
+                                                    // div(eta (grad U)^T)
      ==
         fvOptions(rho, U)
     );

@@ -60,6 +60,9 @@ Description
 #include "solutionGuard.H"
 #include "startupChecks.H"
 #include "outerIterationMonitor.H"
+#include "progressReport.H"
+#include "grainRheology.H"
+#include "faceViscosity.H"
 #include "viscousTransposeTerm.H"
 #include "stopSignals.H"
 #include "IFstream.H"
@@ -110,6 +113,14 @@ int main(int argc, char *argv[])
         alpha1,
         mesh.lookupObject<volScalarField>("nu1")
     );
+
+    // A progress line each time unit sqrt(d/g): grep '^Progress:'
+    const muIRheology* rheology = grainRheology(mixture.nuModel1());
+    autoPtr<progressReport> progress;
+    if (rheology)
+    {
+        progress.reset(new progressReport(alpha1, rheology->d(), g.value()));
+    }
 
     #include "checkTimeControls.H"
 
@@ -273,6 +284,11 @@ int main(int argc, char *argv[])
         else
         {
             runTime.write();
+        }
+
+        if (progress)
+        {
+            progress->update(outerMonitor.nIter());
         }
 
         runTime.printExecutionTime(Info);

@@ -13,6 +13,7 @@ const Foam::wordList Foam::granularProperties::keywords
     "bodyForceDirection",
     "viscousTranspose",
     "transposeStabilisation",
+    "faceViscosity",
     "wallFriction",
     "dilatancy"
 });
@@ -23,6 +24,13 @@ Foam::granularProperties::transposeFormNames
     { transposeForm::etaDifference, "etaDifference" },
     { transposeForm::none, "none" },
     { transposeForm::interFoam, "interFoam" },
+});
+
+const Foam::Enum<Foam::granularProperties::faceInterpolation>
+Foam::granularProperties::faceInterpolationNames
+({
+    { faceInterpolation::linear, "linear" },
+    { faceInterpolation::harmonic, "harmonic" },
 });
 
 
@@ -43,6 +51,7 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
     ),
     viscousTranspose_(transposeForm::etaDifference),
     transposeStabilisation_(0),
+    faceViscosity_(faceInterpolation::linear),
     bodyForce_(false),
     bodyForceDirection_(Zero)
 {
@@ -101,9 +110,25 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
         }
     }
 
+    if (found("faceViscosity"))
+    {
+        const word interp(get<word>("faceViscosity"));
+        if (!faceInterpolationNames.found(interp))
+        {
+            FatalIOErrorInFunction(*this)
+                << "Entry 'faceViscosity' in dictionary " << name()
+                << " = " << interp << " is not valid." << nl
+                << "    allowed: " << faceInterpolationNames << nl
+                << exit(FatalIOError);
+        }
+        faceViscosity_ = faceInterpolationNames[interp];
+    }
+
     Info<< "    viscousTranspose "
         << transposeFormNames[viscousTranspose_] << nl
-        << "    transposeStabilisation " << transposeStabilisation_ << nl;
+        << "    transposeStabilisation " << transposeStabilisation_ << nl
+        << "    faceViscosity "
+        << faceInterpolationNames[faceViscosity_] << nl;
 }
 
 

@@ -25,6 +25,10 @@ Usage
         // coefficient c |eta_N - eta_P| per face; 0 (default) is off.
         // See viscousTransposeTerm.H
         transposeStabilisation 1;
+        // Optional: interpolation of eta to the faces for div(eta grad U)
+        // and the transpose term: linear (default) or harmonic; see
+        // faceViscosity.H
+        faceViscosity      linear;
 
         // Optional: front/back wall friction (wallFrictionModel.H); none
         // if absent
@@ -78,6 +82,12 @@ public:
     //- Names of the forms
     static const Enum<transposeForm> transposeFormNames;
 
+    //- Interpolations of the viscosity to the faces
+    enum class faceInterpolation { linear, harmonic };
+
+    //- Names of the interpolations
+    static const Enum<faceInterpolation> faceInterpolationNames;
+
 private:
 
     // Private Data
@@ -87,6 +97,9 @@ private:
 
         //- Both-sides diffusion coefficient c of the transpose term
         scalar transposeStabilisation_;
+
+        //- Interpolation of eta to the faces
+        faceInterpolation faceViscosity_;
 
         //- Body-force direction given
         bool bodyForce_;
@@ -120,6 +133,9 @@ public:
 
         //- Form of the explicit viscous transpose term
         transposeForm viscousTranspose() const { return viscousTranspose_; }
+
+        //- Interpolation of eta to the faces
+        faceInterpolation faceViscosity() const { return faceViscosity_; }
 
         //- Both-sides diffusion coefficient c (0: off)
         scalar transposeStabilisation() const

@@ -65,6 +65,7 @@ inline tmp<volVectorField> viscousTransposeTerm
 (
     const granularProperties& props,
     const volScalarField& muEff,
+    const surfaceScalarField& muEffFace,
     const volScalarField& alpha,
     const volVectorField& U
 )
@@ -90,7 +91,7 @@ inline tmp<volVectorField> viscousTransposeTerm
 
     // etaDifference, in one pass over the faces:
     //   res_P = 1/V_P sum_f (eta_f - eta_P) Sf.(grad U)^T_f
-    // with linear face interpolation, zeroed in cells with a face alpha
+    // with eta_f the face viscosity of the Laplacian, zeroed in cells with a face alpha
     // below 0.99 (the grain-air interface)
     const fvMesh& mesh = U.mesh();
     const labelUList& own = mesh.owner();
@@ -99,6 +100,7 @@ inline tmp<volVectorField> viscousTransposeTerm
     const vectorField& Sf = mesh.Sf().primitiveField();
     const tensorField& G = gradU.primitiveField();
     const scalarField& mu = muEff.primitiveField();
+    const scalarField& muF = muEffFace.primitiveField();
     const scalarField& a = alpha.primitiveField();
     const scalar alphaBulk = 0.99;
 
@@ -120,7 +122,7 @@ inline tmp<volVectorField> viscousTransposeTerm
         const label N = nei[facei];
         const scalar wf = w[facei];
         const vector t = Sf[facei] & (wf*G[P].T() + (1 - wf)*G[N].T());
-        const scalar muf = wf*mu[P] + (1 - wf)*mu[N];
+        const scalar muf = muF[facei];
         res[P] += (muf - mu[P])*t;
         res[N] -= (muf - mu[N])*t;
         if (wf*a[P] + (1 - wf)*a[N] < alphaBulk)
@@ -139,16 +141,16 @@ inline tmp<volVectorField> viscousTransposeTerm
         const vectorField& Sfp = pp.Sf();
         const fvPatchTensorField& Gp = gradU.boundaryField()[patchi];
         const fvPatchScalarField& mup = muEff.boundaryField()[patchi];
+        const fvsPatchScalarField& muFp = muEffFace.boundaryField()[patchi];
         const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
 
         tensorField Gb(Gp);
-        scalarField mub(mup);
+        const scalarField& mub = muFp;
         scalarField ab(ap);
         if (Gp.coupled())
         {
             const scalarField& wp = mesh.weights().boundaryField()[patchi];
             Gb = wp*Gp.patchInternalField() + (1 - wp)*Gp.patchNeighbourField();
-            mub = wp*mup.patchInternalField() + (1 - wp)*mup.patchNeighbourField();
             ab = wp*ap.patchInternalField() + (1 - wp)*ap.patchNeighbourField();
         }
 

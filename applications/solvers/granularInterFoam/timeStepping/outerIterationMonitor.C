@@ -45,6 +45,7 @@ Foam::outerIterationMonitor::outerIterationMonitor
     nuPrev_(),
     nIter_(0),
     etaChange_(0),
+    lastNIter_(0),
     failed_(false),
     nFailedInARow_(0)
 {
@@ -148,6 +149,7 @@ bool Foam::outerIterationMonitor::endStep(const pimpleControl& pimple)
             << exit(FatalError);
     }
 
+    lastNIter_ = nIter_;
     nIter_ = 0;
     return failed_;
 }

@@ -83,6 +83,9 @@ class outerIterationMonitor
         label nIter_;
         scalar etaChange_;
 
+        //- Outer iterations of the last completed step
+        label lastNIter_;
+
         //- The last step used the whole limit without converging
         bool failed_;
 
@@ -128,6 +131,9 @@ public:
 
         //- The last step did not converge
         bool failed() const { return failed_; }
+
+        //- Outer iterations of the last step (1 when not active)
+        label nIter() const { return active_ ? lastNIter_ : 1; }
 };
 
 

@@ -4,8 +4,7 @@
 
 #include "linearDilatancy.H"
 #include "granularEntryChecks.H"
-#include "muI.H"
-#include "nonlocalFluidity.H"
+#include "grainRheology.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -28,22 +27,16 @@ Foam::dilatancyModels::linearDilatancy::rheologyOf
     const viscosityModel& model
 )
 {
-    if (isA<viscosityModels::muI>(model))
+    const muIRheology* rheology = grainRheology(model);
+    if (!rheology)
     {
-        return refCast<const viscosityModels::muI>(model).rheology();
+        FatalErrorInFunction
+            << "dilatancy type " << typeName << " needs the inertial number"
+            << " of a mu(I) grain viscosity model (muI or nonlocalFluidity);"
+            << " the grain phase uses " << model.type() << '.' << nl
+            << exit(FatalError);
     }
-    if (isA<viscosityModels::nonlocalFluidity>(model))
-    {
-        return
-            refCast<const viscosityModels::nonlocalFluidity>(model)
-           .rheology();
-    }
-    FatalErrorInFunction
-        << "dilatancy type " << typeName << " needs the inertial number of"
-        << " a mu(I) grain viscosity model (muI or nonlocalFluidity); the"
-        << " grain phase uses " << model.type() << '.' << nl
-        << exit(FatalError);
-    return refCast<const viscosityModels::muI>(model).rheology();
+    return *rheology;
 }
 
 
@@ -101,6 +94,7 @@ Foam::dilatancyModels::linearDilatancy::linearDilatancy
     phiMin_(0),
     phiG_(0),
     relaxation_(1),
+    sign_(1),
     rheology_(rheologyOf(grainViscosity)),
     phiEq_
     (
@@ -139,12 +133,29 @@ Foam::dilatancyModels::linearDilatancy::linearDilatancy
 
     checkKeywords
     (
-        dict, {"type", "phiMax", "phiMin", "phiG", "relaxation"}
+        dict,
+        {"type", "phiMax", "phiMin", "phiG", "relaxation", "divergenceSign"}
     );
     phiMax_ = readScalar(dict, "phiMax", range::leftOpen(0, 1));
     phiMin_ = readScalar(dict, "phiMin", range::open(0, phiMax_));
     phiG_ = readScalar(dict, "phiG", range::ge(0));
     relaxation_ = readScalar(dict, "relaxation", range::gt(0));
+    if (dict.found("divergenceSign"))
+    {
+        const word form(dict.get<word>("divergenceSign"));
+        if (form == "paper")
+        {
+            sign_ = -1;
+        }
+        else if (form != "massConserving")
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'divergenceSign' in dictionary " << dict.name()
+                << " = " << form << " is not valid." << nl
+                << "    allowed: massConserving (default) or paper" << nl
+                << exit(FatalIOError);
+        }
+    }
 
     Info<< "    linear dilatancy: phiMax = " << phiMax_ << ", phiMin = "
         << phiMin_ << ", phiG = " << phiG_ << ", relaxation = "
@@ -152,6 +163,13 @@ Foam::dilatancyModels::linearDilatancy::linearDilatancy
         << phiG_/(relaxation_*phiMin_) << ')'
         << (active() ? "" : "; phiG = 0: incompressible, no term added")
         << nl;
+    if (sign_ < 0)
+    {
+        Info<< "    divergenceSign paper: div(U) = +(1/phi) Dphi/Dt, the"
+            << " paper's sign: NOT mass-conserving (the phi(I) law's grain"
+            << " mass changes at 2 rho sum(phi S V) per unit time, logged"
+            << " each step)" << nl;
+    }
 
     // The law from the start (or restart) state, without a relaxation
     // step, so that a restart repeats the uninterrupted run
@@ -167,6 +185,21 @@ Foam::dilatancyModels::linearDilatancy::linearDilatancy
 void Foam::dilatancyModels::linearDilatancy::correct()
 {
     update(true);
+
+    if (sign_ < 0)
+    {
+        // The continuity residual of the law's density rho phi/phiMax
+        // under the paper's sign: d(rho phi)/dt + div(rho phi U) =
+        // 2 rho phi S, once per correct()
+        const tmp<volScalarField::Internal> tS(divU());
+        const scalar created =
+            2*rheology_.rho()
+           *gSum(phiEq_.primitiveField()*tS().field()*U_.mesh().V().field())
+           /phiMax_;
+        Info<< "linearDilatancy: divergenceSign paper: grain mass created "
+            << created << " per unit time (as volume at phiMax: "
+            << created/rheology_.rho() << ")" << endl;
+    }
 }
 
 
@@ -218,7 +251,7 @@ Foam::dilatancyModels::linearDilatancy::divU() const
 {
     // -(1/phi) Dphi/Dt with Dphi/Dt = (phi_eq - phi)/tau and phi = alpha
     // phiMax in a filled cell (paper "source term", with the sign of mass
-    // conservation)
+    // conservation; sign_ = -1: the paper's)
     tmp<volScalarField::Internal> tS
     (
         new volScalarField::Internal
@@ -240,9 +273,10 @@ Foam::dilatancyModels::linearDilatancy::divU() const
             // never moves phi past phi_eq, whatever dt
             const scalar phi = alpha[celli]*phiMax_;
             const scalar rate = rTau_[celli]/(1 + rTau_[celli]*deltaT);
-            S[celli] = rate*(phi - phiEq[celli])/phi;
+            S[celli] = sign_*rate*(phi - phiEq[celli])/phi;
         }
     }
+
     return tS;
 }
 

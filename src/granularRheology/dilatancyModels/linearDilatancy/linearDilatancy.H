@@ -49,6 +49,12 @@ Description
       slid as a plug on a phi = phiMin layer.)
     - phi_eq is written as packingFraction.<phase>.  With phiG = 0 the
       model is inactive: the incompressible model, with no term added.
+    - divergenceSign paper flips the source to the paper's
+      div(U) = +(1/rho) Drho/Dt.  Continuity of the law's density then
+      fails by d(rho phi)/dt + div(rho phi U) = 2 rho phi S: the form
+      creates (or destroys) grain mass, and the rate is logged each step.
+      alpha is still transported conservatively, so it no longer relaxes
+      to phi_eq but away from it (docs/numerics.md "Dilatancy").
 
 Usage
     constant/granularProperties:
@@ -60,6 +66,8 @@ Usage
             phiMin  0.2;        // (0, phiMax)
             phiG    0.2;        // [0, 1e+15]
             relaxation 1;       // tau in inertial times d/sqrt(p/rho), > 0
+            divergenceSign massConserving; // optional: massConserving
+                                // (default) or paper
         }
     \endverbatim
     The grain phase's rho is the bulk density at phiMax.
@@ -103,6 +111,10 @@ class linearDilatancy
 
         //- Relaxation time in inertial times d/sqrt(p+/rho)
         scalar relaxation_;
+
+        //- +1: div(U) = -(1/phi) Dphi/Dt (mass conservation); -1: the
+        //  paper's +(1/phi) Dphi/Dt (divergenceSign paper)
+        scalar sign_;
 
         //- The grain rheology (for I)
         const muIRheology& rheology_;

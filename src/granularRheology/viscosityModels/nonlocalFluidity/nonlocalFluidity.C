@@ -117,6 +117,11 @@ void Foam::viscosityModels::nonlocalFluidity::calcNu()
     const volScalarField gammaDot(muIRheology::shearRate(U_));
     const dimensionedScalar rho("rho", dimDensity, rheology_.rho());
 
+    if (writeFields_ && U_.time().writeTime())
+    {
+        rheology_.I(gammaDot, p)().write();
+    }
+
     if (A_ == 0)
     {
         // Local limit: the muI viscosity itself, and g = g_loc

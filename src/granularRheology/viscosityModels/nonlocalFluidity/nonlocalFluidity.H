@@ -51,7 +51,7 @@ Usage
                 A           0.5;      // nonlocal amplitude  [0, 1e+15]
                 xiMax       20;       // cap on xi (a length) (0, 1e+15]
                 writeFields false;    // optional: fluidity, fluidityLocal,
-                                      // xi, fluidityRatio (g/g_loc)
+                                      // xi, fluidityRatio (g/g_loc), I
             }
         }
     \endverbatim

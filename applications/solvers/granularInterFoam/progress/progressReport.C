@@ -1,0 +1,104 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+\*---------------------------------------------------------------------------*/
+
+#include "progressReport.H"
+#include "fvMesh.H"
+#include "Time.H"
+#include <cstdio>
+
+// * * * * * * * * * * * * * * * Private Functions * * * * * * * * * * * * * //
+
+Foam::scalar Foam::progressReport::grainVolume() const
+{
+    return gSum(alpha_.primitiveField()*alpha_.mesh().V().field());
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::progressReport::progressReport
+(
+    const volScalarField& alpha,
+    const scalar d,
+    const vector& g
+)
+:
+    alpha_(alpha),
+    interval_(::sqrt(d/max(mag(g), VSMALL))),
+    rateScale_(d*::sqrt(mag(g)*pow3(d))),
+    clock_(),
+    startTime_(alpha.time().value()),
+    lastTime_(startTime_),
+    lastVolume_(grainVolume()),
+    nextReport_(interval_*(::floor(startTime_/interval_ + 1e-6) + 1)),
+    nSteps_(0),
+    nOuter_(0)
+{
+    // A 2-D slab: the depth is the extent of the empty direction
+    const fvMesh& mesh = alpha.mesh();
+    const Vector<label>& geomD = mesh.geometricD();
+    for (direction dir = 0; dir < vector::nComponents; ++dir)
+    {
+        if (geomD[dir] < 0)
+        {
+            const boundBox& bb = mesh.bounds();
+            rateScale_ =
+                (bb.max()[dir] - bb.min()[dir])*::sqrt(mag(g)*pow3(d));
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::progressReport::update(const label nOuter)
+{
+    ++nSteps_;
+    nOuter_ += nOuter;
+
+    const Time& runTime = alpha_.time();
+    const scalar t = runTime.value();
+    const scalar tEnd = runTime.endTime().value();
+    const scalar dt = runTime.deltaTValue();
+    const bool last = t >= tEnd - 0.5*dt;
+
+    if (t < nextReport_ - 1e-6*interval_ && !last)
+    {
+        return;
+    }
+
+    const scalar volume = grainVolume();
+    const scalar qHat =
+        (lastVolume_ - volume)/max(t - lastTime_, VSMALL)/rateScale_;
+
+    const scalar wall = clock_.elapsedTime();
+    const scalar done = t - startTime_;
+    const scalar eta =
+        done > 0 ? wall/done*max(tEnd - t, scalar(0)) : scalar(0);
+
+    char line[320];
+    std::snprintf
+    (
+        line, sizeof(line),
+        "Progress: t = %.4g / %.4g (%.1f %%)  deltaT %.3g  steps %d"
+        "  outer/step %.2f  Q_hat %.4g (t = %.4g ... %.4g)"
+        "  wall %.0f s  ETA %.0f s",
+        t, tEnd, 100*t/max(tEnd, VSMALL), dt, int(nSteps_),
+        scalar(nOuter_)/max(nSteps_, label(1)), qHat, lastTime_, t,
+        wall, eta
+    );
+    Info<< line << endl;
+
+    lastTime_ = t;
+    lastVolume_ = volume;
+    nSteps_ = 0;
+    nOuter_ = 0;
+    while (nextReport_ <= t + 1e-6*interval_)
+    {
+        nextReport_ += interval_;
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,114 @@
+"""The fast preset (converged scheme) on the two-orifice silo, and the
+engineer's outputs on that real run.
+
+The twoOrifice tutorial at preset fast (graded n = 8; SIMPLEC with 4 outer
+iterations, both-sides diffusion, harmonic face viscosity, dt = 0.0125),
+run to t = 5 from rest and written each time unit.  Checks:
+- Q_hat over t in [1, 5] within 0.5 % of the reference 46.35, measured
+  with this solver and these settings on 2026-12-15 (a start-up window:
+  a regression value, not the preset's flow rate, docs/accuracy.md);
+- the grain mass balance closes to 1e-6;
+- every step logs 4 outer iterations and the progress line reports each
+  time unit with the same Q_hat as the grain volume (1 % over t = 4 ... 5);
+- siloOrificeProfile: both orifices give the same Janda fit (the silo is
+  mirror-symmetric) and the profile's flux sum alpha v dx, averaged over
+  the written times, is within 2 % of the logged outlet flux at the same
+  times;
+- siloWallLoads: the side-wall normal stress at the bottom lies between
+  0.8 and 1.02 of lithostatic and the fit residual is below 10 %;
+- siloSnapshot writes its three PNGs and the .foam file.
+"""
+
+import os
+import re
+
+import numpy as np
+import pytest
+
+from foamcase import run
+from silocase import silo_case
+from silofoam import flowrate, orifice, snapshot, walls
+
+Q_REF = 46.35
+Q_TOL = 0.005
+
+
+@pytest.fixture(scope="module")
+def fast_silo():
+    case = silo_case("test_fast_two_orifice", "case", preset="fast",
+                     control={"endTime": 5, "writeInterval": 1})
+    run("granularInterFoam", case, log="log.granularInterFoam")
+    res, _ = flowrate.analyse(case, ["outletLeft", "outletRight"],
+                              t_skip=1.0)
+    return case, res
+
+
+def test_regression_flow_rate(fast_silo):
+    q = fast_silo[1]["Q_hat"]
+    print("fast two-orifice Q_hat = %.4f (reference %.3f)" % (q, Q_REF))
+    assert abs(q - Q_REF) <= Q_TOL * Q_REF
+
+
+def test_mass_balance(fast_silo):
+    assert fast_silo[1]["mass_balance_rel_error"] < 1e-6
+
+
+def test_outer_iterations_and_progress_line(fast_silo):
+    case, _ = fast_silo
+    log = open(os.path.join(case, "log.granularInterFoam")).read()
+    steps = len(re.findall(r"(?m)^Time = ", log))
+    outer = re.findall(r"(?m)^Outer iterations: (\d+) of 4", log)
+    assert len(outer) == steps and set(outer) == {"4"}
+    progress = re.findall(r"(?m)^Progress: t = (\S+) / 5 .*outer/step "
+                          r"(\S+)  Q_hat (\S+) \(t = (\S+) \.\.\. (\S+)\)",
+                          log)
+    assert [round(float(p[0])) for p in progress] == [1, 2, 3, 4, 5]
+    assert all(float(p[1]) == 4 for p in progress)
+    # the last interval's Q_hat against the logged grain volume
+    vol = flowrate.read_series(case, "grainVolume")
+    t0, t1 = float(progress[-1][3]), float(progress[-1][4])
+    V0 = np.interp(t0, vol[:, 0], vol[:, 1])
+    V1 = np.interp(t1, vol[:, 0], vol[:, 1])
+    assert float(progress[-1][2]) == pytest.approx((V0 - V1) / (t1 - t0),
+                                                   rel=0.01)
+
+
+def test_orifice_profile(fast_silo):
+    case, _ = fast_silo
+    res = orifice.analyse(case, skip=3.0)
+    left, right = (res["orifices"][k] for k in ("outletLeft", "outletRight"))
+    for k in ("v0", "nu"):
+        assert left["janda"][k] == pytest.approx(right["janda"][k], rel=1e-4)
+    # flux of the averaged profile against the logged outlet fluxes
+    flux = 0.0
+    for o in (left, right):
+        dx = o["width"] / len(o["x"])
+        flux += np.sum(np.array(o["alpha"]) * np.array(o["v"])) * dx
+    logged = 0.0
+    for name in ("outletLeft", "outletRight"):
+        s = flowrate.read_series(case, name + "Flux")
+        logged += np.mean([np.interp(t, s[:, 0], s[:, 1])
+                           for t in res["times"]])
+    print("orifice profile flux %.4f, logged %.4f; Janda v0 %.3f nu %.3f"
+          % (flux, logged, left["janda"]["v0"], left["janda"]["nu"]))
+    assert flux == pytest.approx(logged, rel=0.02)
+
+
+def test_wall_loads(fast_silo):
+    case, _ = fast_silo
+    res = walls.analyse(case, skip=3.0)
+    bottom = res["sigma_n_over_lithostatic_at_bottom"]
+    print("wall loads: bottom/lithostatic %.3f, K mu_w %.3g, residual %.3g"
+          % (bottom, res["janssen"]["K_mu_w"],
+             res["janssen"]["rms_rel_residual"]))
+    assert 0.8 < bottom < 1.02
+    assert res["janssen"]["rms_rel_residual"] < 0.1
+
+
+def test_snapshot(fast_silo):
+    case, _ = fast_silo
+    assert snapshot.main([case]) == 0
+    for name in ("speed", "inertialNumber", "stagnant"):
+        assert os.path.getsize(os.path.join(
+            case, "snapshot_%s.png" % name)) > 5000
+    assert os.path.exists(os.path.join(case, "case.foam"))
