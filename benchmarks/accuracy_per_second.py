@@ -51,11 +51,11 @@ CONFIGS = {
     "graded8": ("preset graded8;\n", "graded n = 8, PISO (graded8)"),
     "graded12": ("orificeCells 12;\n" + GRADED, "graded n = 12, PISO"),
     "graded16": ("preset graded16;\n", "graded n = 16, PISO (graded16)"),
-    "fast": ("preset fast;\n", "converged n = 8, dt 0.01 (preset fast)"),
+    "fast": ("preset fast;\n", "converged n = 8, dt 0.0125 (preset fast)"),
     "converged12": ("orificeCells 12;\n" + GRADED + "scheme converged;\n",
-                    "converged n = 12, dt 0.01"),
+                    "converged n = 12, dt 0.0125"),
     "accurate": ("preset accurate;\n",
-                 "converged n = 16, dt 0.01 (preset accurate)"),
+                 "converged n = 16, dt 0.0075 (preset accurate)"),
 }
 #: run by default (fine takes half an hour: --only fine)
 DEFAULT = [k for k in CONFIGS if k != "fine"]

@@ -92,8 +92,8 @@ def one_step(case, time, work):
     with open(tp) as f:
         s = f.read()
     s = re.sub(r"(?m)^\s*writeFields\s+\w+;\n", "", s)
-    s, n = re.subn(r"(?m)^(\s+)(etaMax\s+[^;]+;)", r"\1\2\n\1writeFields true;",
-                   s, count=1)
+    s, n = re.subn(r"(?m)^(\s+)(etaMax\s+[^;]+;)",
+                   r"\1\2\n\1writeFields true;", s, count=1)
     if not n:
         raise CaseCopyError("%s: no grain model with etaMax (muI or "
                             "nonlocalFluidity)" % tp)

@@ -73,7 +73,7 @@ GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
 #: Resolution presets: the mesh, the scheme and the time-step controls
 #: (docs/numerics.md, docs/accuracy.md).  fast and accurate (graded,
 #: converged scheme, harmonic face viscosity) are the ones to use: fast is
-#: 6.5 % below the two-orifice grid limit in 85 s serial, accurate 4.3 %
+#: 6.5 % below the two-orifice grid limit in 54 s serial, accurate 4.3 %
 #: in about 4 minutes on 2 cores.  The viscous-limit presets stay
 #: selectable for comparison.  With the paper's W = 9.375 d the uniform
 #: presets put 6, 8 and 12 cells across an orifice; below about 6 cells

@@ -35,7 +35,6 @@ Writes CASE/wallLoads.json and CASE/wallLoads.png.
 
 import argparse
 import json
-import math
 import os
 import sys
 

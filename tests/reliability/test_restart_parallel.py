@@ -14,6 +14,11 @@ Parallel: decomposePar (simple, 2 x 1) and mpirun -np 2 granularInterFoam
 -parallel to t = 4 give Q_hat within 0.5 % of serial; reconstructPar
 rebuilds the fields and siloFlowRate reads the parallel postProcessing.
 MPI as root needs OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM), set by etc/bashrc.
+
+The same for the converged scheme (preset fast: graded n = 8, SIMPLEC with
+4 outer iterations, harmonic face viscosity) to t = 2: a restart at t = 1
+repeats the uninterrupted run (bound 1e-12) and 2 ranks give Q_hat within
+0.5 % of serial.
 """
 
 import os
@@ -65,6 +70,45 @@ def test_parallel_matches_serial(serial):
     qp = flowrate.analyse(case, OUTLETS, t_skip=1.0)[0]
     diff = abs(qp["Q_hat"] - qs["Q_hat"]) / qs["Q_hat"]
     print("parallel: Q_hat %.5f vs serial %.5f (%.2e relative)"
+          % (qp["Q_hat"], qs["Q_hat"], diff))
+    assert diff <= 0.005
+    assert qp["mass_balance_rel_error"] < 1e-6
+
+
+@pytest.fixture(scope="module")
+def converged_serial():
+    case = silo_case("test_restart_parallel", "converged_serial",
+                     preset="fast", control=dict(ASCII, endTime=2,
+                                                 writeInterval=1))
+    run("granularInterFoam", case, log="log.granularInterFoam")
+    return case
+
+
+def test_converged_scheme_restart_is_exact(converged_serial):
+    case = silo_case("test_restart_parallel", "converged_restart",
+                     preset="fast", control=dict(ASCII, endTime=1,
+                                                 writeInterval=1))
+    run("granularInterFoam", case, log="log.granularInterFoam.1")
+    edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;", "endTime 2;")
+    run("granularInterFoam", case, log="log.granularInterFoam.2")
+    worst = max_relative_difference(fields(converged_serial, "2"),
+                                    fields(case, "2"))
+    print("converged scheme restart: max relative field difference %.3g"
+          % worst)
+    assert worst <= 1e-12
+
+
+def test_converged_scheme_parallel_matches_serial(converged_serial):
+    case = silo_case("test_restart_parallel", "converged_parallel",
+                     preset="fast", control=dict(ASCII, endTime=2,
+                                                 writeInterval=1))
+    run("decomposePar", case, log="log.decomposePar")
+    run("mpirun -np 2 granularInterFoam -parallel", case,
+        log="log.granularInterFoam")
+    qs = flowrate.analyse(converged_serial, OUTLETS, t_skip=1.0)[0]
+    qp = flowrate.analyse(case, OUTLETS, t_skip=1.0)[0]
+    diff = abs(qp["Q_hat"] - qs["Q_hat"]) / qs["Q_hat"]
+    print("converged scheme parallel: Q_hat %.5f vs serial %.5f (%.2e)"
           % (qp["Q_hat"], qs["Q_hat"], diff))
     assert diff <= 0.005
     assert qp["mass_balance_rel_error"] < 1e-6

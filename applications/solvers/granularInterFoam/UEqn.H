@@ -15,7 +15,10 @@
     );
 
     // Its face values (granularProperties faceViscosity, faceViscosity.H)
-    const surfaceScalarField muEffFace(faceViscosity(granularProps, muEff, alpha1));
+    const surfaceScalarField muEffFace
+    (
+        faceViscosity(granularProps, muEff, alpha1)
+    );
 
     fvVectorMatrix UEqn
     (

@@ -91,8 +91,9 @@ inline tmp<volVectorField> viscousTransposeTerm
 
     // etaDifference, in one pass over the faces:
     //   res_P = 1/V_P sum_f (eta_f - eta_P) Sf.(grad U)^T_f
-    // with eta_f the face viscosity of the Laplacian, zeroed in cells with a face alpha
-    // below 0.99 (the grain-air interface)
+    // with eta_f the face viscosity of the Laplacian (faceViscosity.H),
+    // zeroed in cells with a face alpha below 0.99 (the grain-air
+    // interface)
     const fvMesh& mesh = U.mesh();
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
@@ -140,7 +141,6 @@ inline tmp<volVectorField> viscousTransposeTerm
         const labelUList& fc = pp.faceCells();
         const vectorField& Sfp = pp.Sf();
         const fvPatchTensorField& Gp = gradU.boundaryField()[patchi];
-        const fvPatchScalarField& mup = muEff.boundaryField()[patchi];
         const fvsPatchScalarField& muFp = muEffFace.boundaryField()[patchi];
         const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
 
