@@ -14,8 +14,12 @@ Description
         Where eta jumps from etaMax in a dead zone to the flowing value
         (the orifice lips, the dead-zone boundary) the linear mean is about
         etaMax/2 and drags the flowing cell; the harmonic one is about
-        twice the flowing value.  Zero viscosities (grains at p <= 0) are
-        floored at 1e-15 of the largest, so a face next to one gets ~0.
+        twice the flowing value.  Used between grain cells only (face
+        alpha >= 0.99); across the grain-air interface the linear mean is
+        kept (harmonic there let the top grain layer of the Bagnold chute
+        decouple through the air: docs/numerics.md "The harmonic face
+        viscosity").  Zero viscosities (grains at p <= 0) are floored at
+        1e-15 of the largest, so a face next to one gets ~0.
 
 \*---------------------------------------------------------------------------*/
 

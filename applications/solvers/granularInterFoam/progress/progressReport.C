@@ -25,26 +25,40 @@ Foam::progressReport::progressReport
 )
 :
     alpha_(alpha),
-    interval_(::sqrt(d/max(mag(g), VSMALL))),
-    rateScale_(d*::sqrt(mag(g)*pow3(d))),
+    interval_(1),
+    rateScale_(0),
     clock_(),
     startTime_(alpha.time().value()),
     lastTime_(startTime_),
     lastVolume_(grainVolume()),
-    nextReport_(interval_*(::floor(startTime_/interval_ + 1e-6) + 1)),
+    nextReport_(0),
     nSteps_(0),
     nOuter_(0)
 {
+    const scalar magG = mag(g);
+    if (magG > VSMALL && d > VSMALL)
+    {
+        interval_ = ::sqrt(d/magG);
+        rateScale_ = d*::sqrt(magG*pow3(d));
+    }
+    else
+    {
+        // No gravity (a sliding block): tenths of the run, no Q_hat
+        const scalar span = alpha.time().endTime().value() - startTime_;
+        interval_ = span > VSMALL ? span/10 : scalar(1);
+    }
+    nextReport_ = interval_*(::floor(startTime_/interval_ + 1e-6) + 1);
+
     // A 2-D slab: the depth is the extent of the empty direction
     const fvMesh& mesh = alpha.mesh();
     const Vector<label>& geomD = mesh.geometricD();
     for (direction dir = 0; dir < vector::nComponents; ++dir)
     {
-        if (geomD[dir] < 0)
+        if (geomD[dir] < 0 && rateScale_ > 0)
         {
             const boundBox& bb = mesh.bounds();
             rateScale_ =
-                (bb.max()[dir] - bb.min()[dir])*::sqrt(mag(g)*pow3(d));
+                (bb.max()[dir] - bb.min()[dir])*::sqrt(magG*pow3(d));
         }
     }
 }
@@ -69,23 +83,33 @@ void Foam::progressReport::update(const label nOuter)
     }
 
     const scalar volume = grainVolume();
-    const scalar qHat =
-        (lastVolume_ - volume)/max(t - lastTime_, VSMALL)/rateScale_;
+    const scalar rate = (lastVolume_ - volume)/max(t - lastTime_, VSMALL);
 
     const scalar wall = clock_.elapsedTime();
     const scalar done = t - startTime_;
     const scalar eta =
         done > 0 ? wall/done*max(tEnd - t, scalar(0)) : scalar(0);
 
-    char line[320];
+    // Q_hat, or the grain volume rate where there is no gravity scale
+    char flow[64];
+    if (rateScale_ > 0)
+    {
+        std::snprintf(flow, sizeof(flow), "Q_hat %.4g", rate/rateScale_);
+    }
+    else
+    {
+        std::snprintf(flow, sizeof(flow), "grain volume rate %.4g", rate);
+    }
+
+    char line[384];
     std::snprintf
     (
         line, sizeof(line),
         "Progress: t = %.4g / %.4g (%.1f %%)  deltaT %.3g  steps %d"
-        "  outer/step %.2f  Q_hat %.4g (t = %.4g ... %.4g)"
+        "  outer/step %.2f  %s (t = %.4g ... %.4g)"
         "  wall %.0f s  ETA %.0f s",
         t, tEnd, 100*t/max(tEnd, VSMALL), dt, int(nSteps_),
-        scalar(nOuter_)/max(nSteps_, label(1)), qHat, lastTime_, t,
+        scalar(nOuter_)/max(nSteps_, label(1)), flow, lastTime_, t,
         wall, eta
     );
     Info<< line << endl;

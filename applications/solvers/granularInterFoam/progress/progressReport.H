@@ -17,7 +17,9 @@ Description
     (docs/units.md): in 2-D the depth is the extent of the empty
     direction, in 3-D the result is Q/sqrt(g d^5).  Without dilatancy this
     is the outflow; with it, alpha is the packing over phiMax and the
-    number is the outflow at the packing phiMax.  Outer iterations are the
+    number is the outflow at the packing phiMax.  Without gravity (g = 0)
+    the line comes each tenth of the run with the grain volume rate
+    instead of Q_hat.  Outer iterations are the
     mean per step over the interval.  ETA is the wall time per simulated
     time so far, times the time left.
 
@@ -50,10 +52,12 @@ class progressReport
         //- The grain phase fraction
         const volScalarField& alpha_;
 
-        //- Reporting interval, sqrt(d/|g|)
-        const scalar interval_;
+        //- Reporting interval, sqrt(d/|g|) (without gravity: a tenth of
+        //  the run)
+        scalar interval_;
 
-        //- Divisor from a volume rate to Q_hat: depth sqrt(|g| d^3)
+        //- Divisor from a volume rate to Q_hat: depth sqrt(|g| d^3) (0
+        //  without gravity: the volume rate is printed instead)
         scalar rateScale_;
 
         //- Wall clock since the start of the time loop
