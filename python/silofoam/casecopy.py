@@ -92,11 +92,17 @@ def one_step(case, time, work):
     with open(tp) as f:
         s = f.read()
     s = re.sub(r"(?m)^\s*writeFields\s+\w+;\n", "", s)
-    s, n = re.subn(r"(?m)^(\s+)(etaMax\s+[^;]+;)",
-                   r"\1\2\n\1writeFields true;", s, count=1)
-    if not n:
-        raise CaseCopyError("%s: no grain model with etaMax (muI or "
-                            "nonlocalFluidity)" % tp)
+    # writeFields true at the end of the grain model's coefficients
+    m = re.search(r"transportModel\s+(muI|nonlocalFluidity)\s*;", s)
+    block = m and re.search(r"\b%sCoeffs\s*\{" % m.group(1), s)
+    if not block:
+        raise CaseCopyError("%s: no grain model muI or nonlocalFluidity with "
+                            "its Coeffs dictionary" % tp)
+    depth, k = 1, block.end()
+    while depth:
+        depth += (s[k] == "{") - (s[k] == "}")
+        k += 1
+    s = s[:k - 1] + "    writeFields true;\n    " + s[k - 1:]
     with open(tp, "w") as f:
         f.write(s)
     _run(work, ["granularInterFoam"], "log.granularInterFoam")
