@@ -131,8 +131,9 @@ class _Canvas:
             im = ax.tripcolor(tri, np.nan_to_num(v), cmap=cmap, vmin=vmin,
                               vmax=vmax, shading="gouraud")
             if surface:
+                # the air is left blank here: a dark line on white
                 ax.tricontour(self.tri, self.alpha, levels=[0.5],
-                              colors=surface, linewidths=0.8)
+                              colors="k", linewidths=0.8)
         bar = fig.colorbar(im, ax=ax, label=label)
         if ticks:
             bar.set_ticks(list(ticks))
