@@ -157,16 +157,11 @@ def test_graded_dict_combinations_are_refused(case_dir, lines, text):
     assert text in str(err.value)
 
 
-@pytest.mark.parametrize("tutorial,nOrifices", [("twoOrifice", 2),
-                                                ("singleOrifice", 1)])
-def test_blockmesh_of_graded_dict(case_dir, tutorial, nOrifices):
-    """blockMesh builds the graded mesh: hexahedra only, checkMesh OK, the
-    outlets have orificeCells faces, the cell count is the geometry's."""
+def tutorial_with(case_dir, tutorial, lines):
+    """system and constant of a silo tutorial in case_dir, its siloDict
+    resolution (the preset line) replaced by lines."""
     import os
-    import re
     import shutil
-    from foamcase import run
-    from silofoam import silomesh
     from conftest import ROOT
     src = os.path.join(ROOT, "tutorials", "silo", tutorial)
     for d in ("system", "constant"):
@@ -175,8 +170,20 @@ def test_blockmesh_of_graded_dict(case_dir, tutorial, nOrifices):
     text = "\n".join(l for l in open(path).read().splitlines()
                      if not l.startswith("preset"))
     with open(path, "w") as f:
-        f.write(text + "\n" + "".join("%s %s;\n" % kv
-                                      for kv in GRADED.items()))
+        f.write(text + "\n" + lines)
+
+
+@pytest.mark.parametrize("tutorial,nOrifices", [("twoOrifice", 2),
+                                                ("singleOrifice", 1)])
+def test_blockmesh_of_graded_dict(case_dir, tutorial, nOrifices):
+    """blockMesh builds the graded mesh: hexahedra only, checkMesh OK, the
+    outlets have orificeCells faces, the cell count is the geometry's."""
+    import os
+    import re
+    from foamcase import run
+    from silofoam import silomesh
+    tutorial_with(case_dir, tutorial, "".join("%s %s;\n" % kv
+                                              for kv in GRADED.items()))
     assert silomesh.main([case_dir]) == 0
     run("blockMesh", case_dir, log="log.blockMesh")
     _, out = run("checkMesh", case_dir, log="log.checkMesh")
@@ -211,17 +218,8 @@ def test_scheme_files(case_dir, lines, scheme):
     PIMPLE entries and numerics; the tutorials' dictionaries read them
     through #include (foamdict follows it as OpenFOAM does)."""
     import os
-    import shutil
     from silofoam import foamdict, silomesh
-    from conftest import ROOT
-    src = os.path.join(ROOT, "tutorials", "silo", "twoOrifice")
-    for d in ("system", "constant"):
-        shutil.copytree(os.path.join(src, d), os.path.join(case_dir, d))
-    path = os.path.join(case_dir, "system", "siloDict")
-    text = "\n".join(l for l in open(path).read().splitlines()
-                     if not l.startswith("preset"))
-    with open(path, "w") as f:
-        f.write(text + "\n" + lines)
+    tutorial_with(case_dir, "twoOrifice", lines)
     silomesh.write_case_dicts(case_dir)
     ctrl = foamdict.read(os.path.join(case_dir, "system", "presetControls"))
     pimple = foamdict.read(os.path.join(case_dir, "system",

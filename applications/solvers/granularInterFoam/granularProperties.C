@@ -34,6 +34,42 @@ Foam::granularProperties::faceInterpolationNames
 });
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- An optional word entry of dict that must be one of names; value is kept
+//  when the entry is absent
+template<class EnumType>
+void readOptionalEnum
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::Enum<EnumType>& names,
+    EnumType& value
+)
+{
+    using namespace Foam;
+    if (!dict.found(key))
+    {
+        return;
+    }
+    const word given(dict.get<word>(key));
+    if (!names.found(given))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " = " << given << " is not valid." << nl
+            << "    allowed: " << names << nl
+            << exit(FatalIOError);
+    }
+    value = names[given];
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::granularProperties::granularProperties(const objectRegistry& obr)
@@ -72,19 +108,10 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
         bodyForceDirection_ = dir/mag(dir);
     }
 
-    if (found("viscousTranspose"))
-    {
-        const word form(get<word>("viscousTranspose"));
-        if (!transposeFormNames.found(form))
-        {
-            FatalIOErrorInFunction(*this)
-                << "Entry 'viscousTranspose' in dictionary " << name()
-                << " = " << form << " is not valid." << nl
-                << "    allowed: " << transposeFormNames << nl
-                << exit(FatalIOError);
-        }
-        viscousTranspose_ = transposeFormNames[form];
-    }
+    readOptionalEnum(*this, "viscousTranspose", transposeFormNames,
+                     viscousTranspose_);
+    readOptionalEnum(*this, "faceViscosity", faceInterpolationNames,
+                     faceViscosity_);
     if (found("transposeStabilisation"))
     {
         transposeStabilisation_ = granularEntryChecks::readScalar
@@ -108,20 +135,6 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
                 << transposeFormNames[viscousTranspose_] << ": 0" << nl
                 << exit(FatalIOError);
         }
-    }
-
-    if (found("faceViscosity"))
-    {
-        const word interp(get<word>("faceViscosity"));
-        if (!faceInterpolationNames.found(interp))
-        {
-            FatalIOErrorInFunction(*this)
-                << "Entry 'faceViscosity' in dictionary " << name()
-                << " = " << interp << " is not valid." << nl
-                << "    allowed: " << faceInterpolationNames << nl
-                << exit(FatalIOError);
-        }
-        faceViscosity_ = faceInterpolationNames[interp];
     }
 
     Info<< "    viscousTranspose "
