@@ -62,6 +62,17 @@ def _edit(path, key, value):
         f.write(s2)
 
 
+def _value(path, key):
+    """The value of the one entry key of a dictionary file."""
+    with open(path) as f:
+        found = re.findall(r"(?m)^\s*%s\s+([^;]+);" % re.escape(key),
+                           f.read())
+    if len(found) != 1:
+        raise RuntimeError("%s: entry %s found %d times"
+                           % (path, key, len(found)))
+    return found[0].strip()
+
+
 def _replace_line(path, key, line):
     with open(path) as f:
         s = f.read()
@@ -105,6 +116,11 @@ def make_case(case, tutorial, key, value, args):
         _edit(tp, "A", repr(args.nonlocal_A))
     if args.xi_max is not None:
         _edit(tp, "xiMax", repr(args.xi_max))
+    if args.wall_fluidity is not None:
+        _replace_line(tp, "xiMax", "        xiMax       %s;\n"
+                      "        wallFluidity %s;" % (
+                          args.xi_max if args.xi_max is not None else
+                          _value(tp, "xiMax"), args.wall_fluidity))
     gp = os.path.join(case, "constant", "granularProperties")
     if args.phi_g is not None:
         _set_block(gp, "dilatancy",
@@ -204,6 +220,9 @@ def main(argv=None):
                     help="nonlocalFluidity with this A (0: muI)")
     ap.add_argument("--xi-max", type=float, default=None,
                     help="nonlocalFluidity cap on xi (d)")
+    ap.add_argument("--wall-fluidity", default=None,
+                    choices=("zero", "zeroGradient", "local"),
+                    help="nonlocalFluidity: g on the walls (default zero)")
     ap.add_argument("--phi-g", type=float, default=None,
                     help="linear dilatancy with this phiG (0: type none)")
     ap.add_argument("--wall-friction", type=float, default=None,
@@ -244,6 +263,10 @@ def main(argv=None):
         name += "_A%g" % a.nonlocal_A
     if a.xi_max is not None:
         name += "_xiMax%g" % a.xi_max
+    if a.wall_fluidity is not None:
+        if not a.nonlocal_A:
+            ap.error("--wall-fluidity needs --nonlocal-A > 0")
+        name += "_wall" + a.wall_fluidity
     if a.skip is not None and not 0 <= a.skip < a.end_time:
         ap.error("--skip %g: must lie in [0, end time = %g)"
                  % (a.skip, a.end_time))

@@ -128,6 +128,9 @@ COEFFICIENT_CASES = list(coefficient_cases()) + [
     ("nonlocal-dmu=0_with_A", "nonlocal", "dmu", 0, [TP, "dmu", "A > 0"]),
     ("nonlocal-writeFields=maybe", "nonlocal", "writeFields", "maybe",
      [TP, "writeFields", "not a switch"]),
+    ("nonlocal-wallFluidity=zerogradient", "nonlocal", "wallFluidity",
+     "zerogradient", [TP, "wallFluidity", "zerogradient", "zeroGradient",
+                      "local"]),
 ]
 
 # (label, granularProperties entries, texts)

@@ -47,6 +47,7 @@ def test_extension_flags_set_up_cases(tmp_path):
     assert tp["grains"]["transportModel"] == "nonlocalFluidity"
     assert tp["grains"]["nonlocalFluidityCoeffs"]["A"] == 0.5
     assert tp["grains"]["nonlocalFluidityCoeffs"]["xiMax"] == 20
+    assert "wallFluidity" not in tp["grains"]["nonlocalFluidityCoeffs"]
     assert read(os.path.join(case, "system", "siloDict"))["preset"] == \
         "coarse"
 
@@ -73,6 +74,26 @@ def test_flowing_start_sets_up_two_phases(tmp_path):
         "log.granularInterFoam.start", "cp constant/swept/* constant",
         "endTime 16.0;", "--skip 10.0")]
     assert order == sorted(order)
+
+
+@pytest.mark.parametrize("xi_max", [None, "20"])
+def test_wall_fluidity_is_written(tmp_path, xi_max):
+    top = str(tmp_path / "wall")
+    extra = ["--xi-max", xi_max] if xi_max else []
+    assert sweep.main(["dip", "--values", "18.75", "--dir", top,
+                       "--nonlocal-A", "0.5", "--wall-fluidity", "local",
+                       "--emit-slurm"] + extra) == 0
+    tp = read(os.path.join(top, "separation_18.75", "constant",
+                           "transportProperties"))
+    coeffs = tp["grains"]["nonlocalFluidityCoeffs"]
+    assert coeffs["wallFluidity"] == "local"
+    assert coeffs["xiMax"] == (20 if xi_max else 10)
+
+
+def test_wall_fluidity_needs_nonlocal(tmp_path):
+    with pytest.raises(SystemExit):
+        sweep.main(["dip", "--dir", str(tmp_path / "x"), "--wall-fluidity",
+                    "zeroGradient", "--emit-slurm"])
 
 
 @pytest.mark.parametrize("T", ["0", "13"])

@@ -50,21 +50,10 @@ void readOptionalEnum
     EnumType& value
 )
 {
-    using namespace Foam;
-    if (!dict.found(key))
-    {
-        return;
-    }
-    const word given(dict.get<word>(key));
-    if (!names.found(given))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' in dictionary " << dict.name()
-            << " = " << given << " is not valid." << nl
-            << "    allowed: " << names << nl
-            << exit(FatalIOError);
-    }
-    value = names[given];
+    value = names[Foam::granularEntryChecks::readOptionalWord
+    (
+        dict, key, names.names(), names[value]
+    )];
 }
 
 } // End anonymous namespace

@@ -137,6 +137,33 @@ bool Foam::granularEntryChecks::readSwitch
 }
 
 
+Foam::word Foam::granularEntryChecks::readOptionalWord
+(
+    const dictionary& dict,
+    const word& key,
+    const wordList& allowed,
+    const word& byDefault
+)
+{
+    if (!dict.found(key, keyType::LITERAL))
+    {
+        return byDefault;
+    }
+
+    const token& tok = singleToken(dict, key, "word");
+    if (!tok.isWord() || !allowed.found(tok.wordToken()))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " = " << tok << " is not valid." << nl
+            << "    allowed: " << allowed << " (default " << byDefault
+            << ')' << nl
+            << exit(FatalIOError);
+    }
+    return tok.wordToken();
+}
+
+
 void Foam::granularEntryChecks::checkKeywords
 (
     const dictionary& dict,

@@ -109,6 +109,17 @@ scalar readScalar
 //- Read a mandatory switch (true/false/on/off/yes/no)
 bool readSwitch(const dictionary& dict, const word& key);
 
+//- An optional word entry that must be one of allowed; byDefault when
+//  the entry is absent.  A bad value stops with the entry, the dictionary,
+//  the value and the allowed words named
+word readOptionalWord
+(
+    const dictionary& dict,
+    const word& key,
+    const wordList& allowed,
+    const word& byDefault
+);
+
 //- FatalIOError if dict holds a keyword that is not in allowed
 void checkKeywords(const dictionary& dict, const wordList& allowed);
 

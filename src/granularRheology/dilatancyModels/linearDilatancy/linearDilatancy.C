@@ -140,22 +140,13 @@ Foam::dilatancyModels::linearDilatancy::linearDilatancy
     phiMin_ = readScalar(dict, "phiMin", range::open(0, phiMax_));
     phiG_ = readScalar(dict, "phiG", range::ge(0));
     relaxation_ = readScalar(dict, "relaxation", range::gt(0));
-    if (dict.found("divergenceSign"))
-    {
-        const word form(dict.get<word>("divergenceSign"));
-        if (form == "paper")
-        {
-            sign_ = -1;
-        }
-        else if (form != "massConserving")
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'divergenceSign' in dictionary " << dict.name()
-                << " = " << form << " is not valid." << nl
-                << "    allowed: massConserving (default) or paper" << nl
-                << exit(FatalIOError);
-        }
-    }
+    sign_ =
+        readOptionalWord
+        (
+            dict, "divergenceSign", {"massConserving", "paper"},
+            "massConserving"
+        ) == "paper"
+      ? -1 : 1;
 
     Info<< "    linear dilatancy: phiMax = " << phiMax_ << ", phiMin = "
         << phiMin_ << ", phiG = " << phiG_ << ", relaxation = "

@@ -36,7 +36,10 @@ const Foam::dictionary& Foam::viscosityModels::nonlocalFluidity::coeffs
     if (&dict != &viscosityProperties)
     {
         wordList allowed(muIRheology::keywords);
-        allowed.append(wordList({"A", "xiMax", "writeFields"}));
+        allowed.append
+        (
+            wordList({"A", "xiMax", "writeFields", "wallFluidity"})
+        );
         granularEntryChecks::checkKeywords(dict, allowed);
     }
     return dict;
@@ -70,14 +73,27 @@ void Foam::viscosityModels::nonlocalFluidity::readNonlocal
     xi_.writeOpt() = w;
 
     Info<< typeName << '(' << viscosityProperties_.dictName() << "): A = "
-        << A_ << ", xiMax = " << xiMax_
+        << A_ << ", xiMax = " << xiMax_ << ", wallFluidity " << wallFluidity_
         << (A_ > 0 ? "" : " (A = 0: local mu(I), no fluidity solve)") << nl;
+}
+
+
+Foam::word Foam::viscosityModels::nonlocalFluidity::readWallFluidity
+(
+    const dictionary& coeffs
+)
+{
+    return granularEntryChecks::readOptionalWord
+    (
+        coeffs, "wallFluidity", {"zero", "zeroGradient", "local"}, "zero"
+    );
 }
 
 
 Foam::wordList Foam::viscosityModels::nonlocalFluidity::fluidityPatchTypes
 (
-    const fvMesh& mesh
+    const fvMesh& mesh,
+    const word& wallFluidity
 )
 {
     wordList types(mesh.boundary().size());
@@ -86,7 +102,10 @@ Foam::wordList Foam::viscosityModels::nonlocalFluidity::fluidityPatchTypes
         const fvPatch& patch = mesh.boundary()[patchi];
         if (isA<wallFvPatch>(patch))
         {
-            types[patchi] = fixedValueFvPatchScalarField::typeName;
+            types[patchi] =
+                wallFluidity == "zeroGradient"
+              ? zeroGradientFvPatchScalarField::typeName
+              : fixedValueFvPatchScalarField::typeName;
         }
         else if (polyPatch::constraintType(patch.type()))
         {
@@ -98,6 +117,52 @@ Foam::wordList Foam::viscosityModels::nonlocalFluidity::fluidityPatchTypes
         }
     }
     return types;
+}
+
+
+void Foam::viscosityModels::nonlocalFluidity::checkWallTypes
+(
+    const dictionary& coeffs
+) const
+{
+    const bool fixed = (wallFluidity_ != "zeroGradient");
+    forAll(g_.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& gp = g_.boundaryField()[patchi];
+        if
+        (
+            isA<wallFvPatch>(gp.patch())
+         && (
+                fixed
+              ? !isA<fixedValueFvPatchScalarField>(gp)
+              : !isA<zeroGradientFvPatchScalarField>(gp)
+            )
+        )
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'wallFluidity' in dictionary " << coeffs.name()
+                << " = " << wallFluidity_ << " needs type "
+                << (fixed ? "fixedValue" : "zeroGradient")
+                << " on wall patch " << gp.patch().name() << ", but "
+                << g_.objectPath() << " has type " << gp.type() << '.' << nl
+                << "    Remove the field file (it is written by the solver)"
+                << " or make the two agree." << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::viscosityModels::nonlocalFluidity::setLocalWallFluidity()
+{
+    forAll(g_.boundaryField(), patchi)
+    {
+        fvPatchScalarField& gp = g_.boundaryFieldRef()[patchi];
+        if (isA<wallFvPatch>(gp.patch()))
+        {
+            gp == gLoc_.boundaryField()[patchi].patchInternalField();
+        }
+    }
 }
 
 
@@ -175,6 +240,11 @@ void Foam::viscosityModels::nonlocalFluidity::calcNu()
         }
     }
     xi_ = sqrt(xiSqr);
+
+    if (wallFluidity_ == "local")
+    {
+        setLocalWallFluidity();
+    }
 
     // g - xi^2 laplacian(g) = g_loc (paper: g = g_loc + xi^2 laplacian(g))
     fvScalarMatrix gEqn
@@ -266,6 +336,7 @@ Foam::viscosityModels::nonlocalFluidity::nonlocalFluidity
     A_(0),
     xiMax_(1),
     writeFields_(false),
+    wallFluidity_(readWallFluidity(coeffs(viscosityProperties))),
     nu_
     (
         IOobject
@@ -291,7 +362,7 @@ Foam::viscosityModels::nonlocalFluidity::nonlocalFluidity
         ),
         U_.mesh(),
         dimensionedScalar(dimless/dimTime, Zero),
-        fluidityPatchTypes(U_.mesh())
+        fluidityPatchTypes(U_.mesh(), wallFluidity_)
     ),
     gLoc_
     (
@@ -325,6 +396,7 @@ Foam::viscosityModels::nonlocalFluidity::nonlocalFluidity
         fieldChecks::checkFinite(g_);
         Info<< typeName << ": boundary conditions of " << g_.name()
             << " from its field file" << nl;
+        checkWallTypes(coeffs(viscosityProperties));
     }
     readNonlocal(coeffs(viscosityProperties));
 
@@ -360,6 +432,15 @@ bool Foam::viscosityModels::nonlocalFluidity::read
         )
     );
     readNonlocal(dict);
+    if (readWallFluidity(dict) != wallFluidity_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'wallFluidity' in dictionary " << dict.name()
+            << " = " << readWallFluidity(dict) << ": it sets the boundary"
+            << " types of " << g_.name() << " and cannot change during a"
+            << " run (it was " << wallFluidity_ << ")." << nl
+            << exit(FatalIOError);
+    }
 
     return true;
 }

@@ -23,10 +23,14 @@ Description
       row of g - laplacian(g) is scaled by xi^2, so a cell with xi = 0 gives
       g = g_loc exactly.  The matrix is asymmetric: fvSolution needs an
       asymmetric solver (e.g. PBiCGStab) for the field fluidity.<phase>.
-    - Boundary conditions: read from <time>/fluidity.<phase> if present;
-      otherwise g = 0 on wall patches (no slip, infinite viscosity) and
-      zero normal gradient on every other patch (openings, top), constraint
-      patches (empty, cyclic, processor) keep their type.
+    - Boundary conditions on wall patches, 'wallFluidity' (optional):
+        zero          g = 0 (default; the paper: no slip, infinite viscosity)
+        zeroGradient  zero normal gradient of g
+        local         g = g_loc of the cell next to the wall, each solve
+      Every other patch (openings, top) has zero normal gradient, and
+      constraint patches (empty, cyclic, processor) keep their type.  A
+      field file <time>/fluidity.<phase> (restart) must have the wall type
+      that wallFluidity implies (fixedValue, or zeroGradient).
     - In the air and at the free surface p -> 0, so I -> inf, mu -> mu_s +
       dmu and xi -> 0: there g = g_loc (local) and eta* -> 0; the air's own
       viscosity takes over through the mixture's alpha weighting.
@@ -50,6 +54,8 @@ Usage
                 etaMax      1800;
                 A           0.5;      // nonlocal amplitude  [0, 1e+15]
                 xiMax       20;       // cap on xi (a length) (0, 1e+15]
+                wallFluidity zero;    // optional: zero | zeroGradient |
+                                      // local (g on wall patches)
                 writeFields false;    // optional: fluidity, fluidityLocal,
                                       // xi, fluidityRatio (g/g_loc), I
             }
@@ -107,6 +113,9 @@ class nonlocalFluidity
         //- Write fluidityLocal, xi and fluidityRatio
         bool writeFields_;
 
+        //- The condition on g at walls: zero, zeroGradient or local
+        word wallFluidity_;
+
         //- Kinematic viscosity eta*/rho
         volScalarField nu_;
 
@@ -128,8 +137,22 @@ class nonlocalFluidity
         //- Read A, xiMax and writeFields and check them
         void readNonlocal(const dictionary& coeffs);
 
+        //- The wallFluidity entry of the coefficient dictionary
+        static word readWallFluidity(const dictionary& coeffs);
+
         //- Boundary types of g when no field file is given
-        static wordList fluidityPatchTypes(const fvMesh& mesh);
+        static wordList fluidityPatchTypes
+        (
+            const fvMesh& mesh,
+            const word& wallFluidity
+        );
+
+        //- FatalIOError if a wall patch of g read from its field file does
+        //  not have the type that wallFluidity implies
+        void checkWallTypes(const dictionary& coeffs) const;
+
+        //- wallFluidity local: g on the walls = g_loc of the wall cells
+        void setLocalWallFluidity();
 
         //- The registered pressure (FatalError if absent)
         const volScalarField& pressure() const;
