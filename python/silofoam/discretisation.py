@@ -19,16 +19,16 @@ import os
 from . import silomesh
 from .foamdict import FoamDictError, read
 
-#: Grid limits (docs/accuracy.md, revised 2026-12-15 in session 7).  The
-#: converged-scheme family (graded meshes, harmonic face viscosity; Q_hat
-#: extrapolated to dt -> 0) rises monotonically with the orifice
-#: resolution without reaching an asymptotic range: its finest levels are
-#: lower bounds (two orifices 60.7 at 24 cells, one orifice 31.4 at 16),
-#: first-order extrapolations give 62.3 and 31.8, and the uniform family's
-#: fits over its finest levels 63.2 and 31.6.  The stated uncertainty
-#: spans these estimates; it is not one fit's statistical error.
-Q0_TWO, DQ0_TWO = 62.0, 1.5
-Q0_ONE, DQ0_ONE = 31.8, 0.4
+#: Grid limits (docs/accuracy.md, revised 2026-12-15 in session 8): the
+#: converged-scheme family (graded meshes, harmonic face viscosity),
+#: Q_hat extrapolated to dt -> 0 at 16, 24 and 32 orifice cells, then
+#: Richardson over those three levels.  Two orifices: 59.98, ~60.7, ~61.1,
+#: observed order 0.85, Q0 62.2-62.5 (62.3 at order 1).  One orifice:
+#: 31.43, ~31.89, ~32.06, order 1.85, Q0 32.3 (32.6 at order 1).  The
+#: uncertainty spans the order and the assumed dt slopes at 24 and 32
+#: cells; it is not one fit's statistical error.
+Q0_TWO, DQ0_TWO = 62.2, 0.6
+Q0_ONE, DQ0_ONE = 32.4, 0.4
 
 
 def _row(q, q0, dq0):
@@ -67,6 +67,8 @@ def _why_not(case):
         silo = read(os.path.join(case, "system", "siloDict"))
     except (OSError, FoamDictError):
         return "no siloDict"
+    if silo.get("geometry", "planar") != "planar":
+        return "geometry %s" % silo["geometry"]
     for k, v in GEOMETRY.items():
         if silo.get(k) != v:
             return "%s = %s, not the measured %s" % (k, silo.get(k), v)

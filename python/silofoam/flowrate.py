@@ -7,7 +7,10 @@ Reads, under CASE/postProcessing/,
 win where times overlap), and reports
 
   Q_hat = Q/sqrt(g d^5), Q the grain volume rate through a slab of
-  thickness d (the mesh is one grain diameter thick), from a least-squares
+  thickness d (the mesh is one grain diameter thick) or, for an
+  axisymmetric silo (siloDict geometry axisymmetric), out of the whole
+  cylinder: the wedge's rate times pi/sin(angle/2) (docs/units.md); from a
+  least-squares
   line through the grain volume for t >= tSkip, with the standard error of
   the slope; the slopes of the window's two halves and a steadiness flag
   (they agree within --steady-tol); the mass balance
@@ -27,8 +30,8 @@ import sys
 
 import numpy as np
 
-from . import discretisation
-from .foamdict import read
+from . import discretisation, silomesh
+from .foamdict import FoamDictError, read
 
 PAPER_TIME_UNIT = math.sqrt(15.0)
 
@@ -73,6 +76,30 @@ def case_units(case):
     return d, g, rho
 
 
+def geometry_factor(case):
+    """(geometry, factor): the whole silo's volume per mesh volume, 1 for
+    the planar slab, pi/sin(angle/2) for silomesh's axisymmetric wedge
+    (its cells span 2 r sin(angle/2) of the circumference 2 pi r)."""
+    try:
+        silo = read(os.path.join(case, "system", "siloDict"))
+    except (OSError, FoamDictError):
+        return "planar", 1.0
+    geometry = silo.get("geometry", "planar")
+    if geometry == "axisymmetric":
+        half = math.radians(silomesh.WEDGE_ANGLE / 2)
+        return geometry, math.pi / math.sin(half)
+    return geometry, 1.0
+
+
+def require_planar(case, what):
+    """ValueError unless the case is a planar silo (or has no siloDict)."""
+    geometry, _ = geometry_factor(case)
+    if geometry != "planar":
+        raise ValueError("%s is for planar silos; %s has geometry %s"
+                         % (what, os.path.join(case, "system", "siloDict"),
+                            geometry))
+
+
 def fit_line(t, v):
     A = np.vstack([t, np.ones_like(t)]).T
     coef, res, _, _ = np.linalg.lstsq(A, v, rcond=None)
@@ -97,7 +124,8 @@ def analyse(case, outlets, t_skip=PAPER_TIME_UNIT, t_end=None,
             if len(s) != len(tf) or np.max(np.abs(s[:, 0] - tf)) > 1e-9:
                 raise FlowRateError("outlet logs have different times")
             flux = flux + s[:, 1]
-    scale = math.sqrt(g * d ** 5)
+    geometry, factor = geometry_factor(case)
+    scale = math.sqrt(g * d ** 5) / factor
 
     # Mass balance: V(t) + integral of outflow = V(0)
     balance = None
@@ -127,7 +155,7 @@ def analyse(case, outlets, t_skip=PAPER_TIME_UNIT, t_end=None,
         "case": os.path.abspath(case),
         "Q_hat": Q / scale,
         "Q_hat_stderr": se / scale,
-        "mass_rate": rho * Q,
+        "mass_rate": rho * Q * factor,
         "window": [float(tw[0]), float(tw[-1])],
         "Q_hat_first_half": -s1 / scale,
         "Q_hat_second_half": -s2 / scale,
@@ -135,6 +163,8 @@ def analyse(case, outlets, t_skip=PAPER_TIME_UNIT, t_end=None,
         "steady_tol": steady_tol,
         "mass_balance_rel_error": balance,
         "units": {"d": d, "g": g, "rho_grain": rho},
+        "geometry": geometry,
+        "geometry_factor": factor,
     }
     return result, (t, V, tf if flux is not None else None, flux)
 

@@ -29,7 +29,7 @@ import sys
 import numpy as np
 
 from .casecopy import CaseCopyError, ascii_copy, window_times
-from .flowrate import PAPER_TIME_UNIT, case_units
+from .flowrate import PAPER_TIME_UNIT, case_units, require_planar
 from .foamfield import read_owner, read_patch_values, read_patches
 
 __all__ = ["janda", "fit_janda", "main"]
@@ -75,6 +75,7 @@ def _opening(xf):
 
 
 def analyse(case, skip=PAPER_TIME_UNIT, end=None, outlets=None):
+    require_planar(case, "siloOrificeProfile (the planar Janda fit)")
     d, g, _ = case_units(case)
     times = window_times(case, skip, end)
     work = ascii_copy(case, times, os.path.join(case, "orificeProfile"))

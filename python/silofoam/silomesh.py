@@ -14,6 +14,18 @@ Conventions (docs/units.md):
   W/orificeCells).  The fill height is rounded to the nearest cell face and
   the value used is printed.
 
+Axisymmetric silos (``geometry axisymmetric;``, default ``planar``): a
+cylinder of diameter ``siloWidth`` with one centred circular orifice of
+diameter ``orificeWidth``, meshed as a wedge of WEDGE_ANGLE degrees about
+the y axis (x is the radius r, from 0 to siloWidth/2).  The cells next to
+the axis are prisms (blockMesh collapses their axis face: no patch, no
+zero-volume cell); the patches are ``walls`` (side wall and floor),
+``outlet``, ``atmosphere`` and the wedge patches ``front`` and ``back``.
+The cell size is that of the planar silo with the same resolution
+entries (cellsAcross counts cells across the diameter, orificeCells
+across the orifice diameter; both must be even).  The flow rate of the
+whole cylinder is 360/WEDGE_ANGLE times the wedge's (docs/units.md).
+
 Resolution: a ``preset`` name, an explicit uniform ``cellsAcross N``, or
 an explicit graded mesh (exactly one of the three):
 
@@ -63,6 +75,8 @@ KEYS = {
     "expansionRatio": "graded mesh: largest size ratio of neighbour cells",
     "preset": "fast, accurate, coarse, standard, fine, graded8 or graded16 "
               "(sets the mesh, the time stepping and the face viscosity)",
+    "geometry": "planar (default; a slab of thickness d) or axisymmetric "
+                "(a cylinder on a wedge mesh)",
     "scheme": "viscousLimit or converged: the time stepping of an explicit "
               "mesh (cellsAcross or the graded entries; a preset sets its "
               "own)",
@@ -73,8 +87,8 @@ GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
 #: Resolution presets: the mesh, the scheme and the time-step controls
 #: (docs/numerics.md, docs/accuracy.md).  fast and accurate (graded,
 #: converged scheme, harmonic face viscosity) are the ones to use: fast is
-#: 6.5 % below the two-orifice grid limit in 54 s serial, accurate 4.3 %
-#: in about 4 minutes on 2 cores.  The viscous-limit presets stay
+#: 6.8 % below the two-orifice grid limit in 54 s serial, accurate 4.6 %
+#: in about 4 minutes on 2 cores (one orifice: 7.9 % and 4.0 %).  The viscous-limit presets stay
 #: selectable for comparison.  With the paper's W = 9.375 d the uniform
 #: presets put 6, 8 and 12 cells across an orifice; below about 6 cells
 #: it stays on the creeping branch.
@@ -121,6 +135,9 @@ PRESETS = {
                      maxViscousNo=5),
 }
 CONTROLS = ("scheme", "maxCo", "maxDeltaT", "maxViscousNo")
+#: Opening angle of the axisymmetric wedge (degrees)
+WEDGE_ANGLE = 5.0
+GEOMETRIES = ("planar", "axisymmetric")
 #: The time stepping of an explicit mesh, per scheme
 EXPLICIT_CONTROLS = {"viscousLimit": "standard", "converged": "fast"}
 
@@ -167,8 +184,13 @@ class SiloGeometry:
 
     def __init__(self, siloWidth, siloHeight, fillHeight, nOrifices,
                  orificeWidth, cellsAcross=None, separation=None,
-                 source="siloDict", graded=None):
+                 source="siloDict", graded=None, geometry="planar"):
         self.source = source
+        if geometry not in GEOMETRIES:
+            raise GeometryError("%s: entry 'geometry' = %r; allowed: %s"
+                                % (source, geometry, ", ".join(GEOMETRIES)))
+        self.axisymmetric = geometry == "axisymmetric"
+        self.geometry = geometry
         num = {"siloWidth": siloWidth, "siloHeight": siloHeight,
                "fillHeight": fillHeight, "orificeWidth": orificeWidth,
                "nOrifices": nOrifices}
@@ -208,8 +230,24 @@ class SiloGeometry:
         self.w, self.n = float(orificeWidth), nOrifices
         self.L = None
         self.graded = dict(graded) if graded is not None else None
+        if self.axisymmetric:
+            self._axis_openings(separation, cellsAcross, graded)
+        else:
+            self._planar_openings(separation)
+        if graded is None:
+            self._uniform(cellsAcross)
+        else:
+            self._graded(**graded)
+        self.N = sum(s[2] for s in self.xsegs)      # cells across
+        self.ny = sum(s[2] for s in self.ysegs)     # cells up
+        faces = self.y_faces()
+        nFill = min(range(1, len(faces)),
+                    key=lambda j: abs(faces[j] - fillHeight))
+        self.fill = faces[nFill]
 
-        if nOrifices == 2:
+    def _planar_openings(self, separation):
+        source = self.source
+        if self.n == 2:
             if separation is None:
                 raise GeometryError("%s: entry 'separation' is required for "
                                     "nOrifices 2" % source)
@@ -229,23 +267,36 @@ class SiloGeometry:
                 "%s: the orifices (total span %g d) do not fit in the silo "
                 "width %g d" % (source, span, self.W))
         c = self.W / 2
-        if nOrifices == 1:
+        if self.n == 1:
             self.openings = [("outlet", c - self.w / 2, c + self.w / 2)]
         else:
             self.openings = [("outletLeft", c - self.L / 2 - self.w,
                               c - self.L / 2),
                              ("outletRight", c + self.L / 2,
                               c + self.L / 2 + self.w)]
-        if graded is None:
-            self._uniform(cellsAcross)
-        else:
-            self._graded(**graded)
-        self.N = sum(s[2] for s in self.xsegs)      # cells across
-        self.ny = sum(s[2] for s in self.ysegs)     # cells up
-        faces = self.y_faces()
-        nFill = min(range(1, len(faces)),
-                    key=lambda j: abs(faces[j] - fillHeight))
-        self.fill = faces[nFill]
+
+    def _axis_openings(self, separation, cellsAcross, graded):
+        """The cylinder: x is the radius, from the axis to the side wall
+        at siloWidth/2 (self.W is then the radius); the orifice covers
+        r < orificeWidth/2."""
+        source = self.source
+        if self.n != 1 or separation is not None:
+            raise GeometryError("%s: geometry axisymmetric has one centred "
+                                "orifice: nOrifices must be 1, without "
+                                "'separation'" % source)
+        if self.w >= self.W:
+            raise GeometryError(
+                "%s: the orifice (diameter %g d) does not fit in the silo "
+                "diameter %g d" % (source, self.w, self.W))
+        across = cellsAcross if graded is None else graded["orificeCells"]
+        key = "cellsAcross" if graded is None else "orificeCells"
+        if isinstance(across, int) and across % 2:
+            raise GeometryError(
+                "%s: entry '%s' = %d must be even for geometry axisymmetric "
+                "(it counts cells across the diameter; the mesh has half of "
+                "them, from the axis out)" % (source, key, across))
+        self.W = self.W / 2
+        self.openings = [("outlet", 0.0, self.w / 2)]
 
     def _positive(self, key, value):
         if not value > 0:
@@ -256,7 +307,8 @@ class SiloGeometry:
         """Square cells dx = siloWidth/cellsAcross; x segments between the
         orifice edges."""
         source = self.source
-        self.dx = self.dxOrifice = self.W / cellsAcross
+        across = 2 * self.W if self.axisymmetric else self.W
+        self.dx = self.dxOrifice = across / cellsAcross
         ny = _whole(self.H / self.dx,
                     source + ": siloHeight/dx = %g is not a whole number "
                     "of cells (dx = siloWidth/cellsAcross)")
@@ -268,7 +320,12 @@ class SiloGeometry:
             raise GeometryError("%s: orificeWidth is less than one cell"
                                 % source)
         c = self.W / 2
-        if self.n == 1:
+        if self.axisymmetric:
+            _whole(self.w / 2 / self.dx,
+                   source + ": orifice radius/dx = %g: the orifice edge is not "
+                   "on a cell face; use an even number of cells across the "
+                   "orifice")
+        elif self.n == 1:
             _whole((c - self.w / 2) / self.dx,
                    source + ": orifice edge at %g cells is not on a cell "
                    "face; use an even number of cells across the orifice "
@@ -321,8 +378,11 @@ class SiloGeometry:
         nm = int(round(refinementMargin / dxo))
         margin = nm * dxo
         lo, hi = self.openings[0][1] - margin, self.openings[-1][2] + margin
+        if self.axisymmetric:
+            lo = 0.0            # the fine region starts at the axis
         ng, r, lg = _graded_run(dxo, self.dx, expansionRatio)
-        room = min(lo, self.W - hi, self.H - margin)
+        room = min(self.W - hi, self.H - margin,
+                   self.W if self.axisymmetric else lo)
         if room < lg + 0.5 * self.dx:
             raise GeometryError(
                 "%s: the graded region does not fit: refinementMargin %g d "
@@ -336,10 +396,12 @@ class SiloGeometry:
 
         # x: wall | bulk | growing | margin, openings, gaps, margin |
         #    growing | bulk | wall  (blockMesh grading: last/first cell)
-        fine = [lo] + self.breakpoints()[1:-1] + [hi]
-        x = [bulk(0.0, lo - lg)]
-        if ng:
-            x.append((lo - lg, lo, ng, r ** (1 - ng)))
+        fine = [lo] + [b for b in self.breakpoints() if lo < b < hi] + [hi]
+        x = []
+        if not self.axisymmetric:
+            x.append(bulk(0.0, lo - lg))
+            if ng:
+                x.append((lo - lg, lo, ng, r ** (1 - ng)))
         for a, b in zip(fine[:-1], fine[1:]):
             x.append((a, b, _whole((b - a) / dxo, "internal error: fine "
                                    "column of %g cells"), 1.0))
@@ -391,6 +453,8 @@ class SiloGeometry:
         return "walls"
 
     def block_mesh_dict(self):
+        if self.axisymmetric:
+            return self._wedge_mesh_dict()
         xs = [s[0] for s in self.xsegs] + [self.W]
         ys = [s[0] for s in self.ysegs] + [self.H]
         nvx, nvy = len(xs), len(ys)    # vertex columns and rows
@@ -444,16 +508,93 @@ class SiloGeometry:
         out.append(");\n\nmergePatchPairs ();\n")
         return "".join(out)
 
+    def _wedge_mesh_dict(self):
+        """The cylinder as a wedge of WEDGE_ANGLE about the y axis: the
+        point (r, y) sits at z = -+r tan(angle/2) on the front/back
+        wedge patches.  The axis points are shared, so the blocks next to
+        the axis are collapsed hexahedra (prisms) without an axis face."""
+        xs = [seg[0] for seg in self.xsegs] + [self.W]
+        ys = [seg[0] for seg in self.ysegs] + [self.H]
+        half = math.radians(WEDGE_ANGLE / 2)
+        verts, index = [], {}
+        for i, x in enumerate(xs):
+            for j, y in enumerate(ys):
+                for k in (0, 1):
+                    if i == 0 and k == 1:
+                        index[i, j, k] = index[i, j, 0]
+                        continue
+                    index[i, j, k] = len(verts)
+                    z = (2 * k - 1) * x * math.sin(half)
+                    verts.append("    (%.12g %.12g %.12g)"
+                                 % (x * math.cos(half), y, z))
+
+        def v(i, j, k):
+            return index[i, j, k]
+
+        nvx, nvy = len(xs), len(ys)
+        blocks, patches = [], {}
+        for i, (xa, xb, ncx, ex) in enumerate(self.xsegs):
+            for j, (_, _, ncy, ey) in enumerate(self.ysegs):
+                blocks.append(
+                    "    hex (%d %d %d %d %d %d %d %d) (%d %d 1) "
+                    "simpleGrading (%.12g %.12g 1)"
+                    % (v(i, j, 0), v(i + 1, j, 0), v(i + 1, j + 1, 0),
+                       v(i, j + 1, 0), v(i, j, 1), v(i + 1, j, 1),
+                       v(i + 1, j + 1, 1), v(i, j + 1, 1), ncx, ncy, ex, ey))
+                patches.setdefault("front", []).append(
+                    "(%d %d %d %d)" % (v(i, j, 0), v(i, j + 1, 0),
+                                       v(i + 1, j + 1, 0), v(i + 1, j, 0)))
+                patches.setdefault("back", []).append(
+                    "(%d %d %d %d)" % (v(i, j, 1), v(i + 1, j, 1),
+                                       v(i + 1, j + 1, 1), v(i, j + 1, 1)))
+            patches.setdefault(self.patch_of_column(xa, xb), []).append(
+                "(%d %d %d %d)" % (v(i, 0, 0), v(i + 1, 0, 0),
+                                   v(i + 1, 0, 1), v(i, 0, 1)))
+            patches.setdefault("atmosphere", []).append(
+                "(%d %d %d %d)" % (v(i, nvy - 1, 0), v(i, nvy - 1, 1),
+                                   v(i + 1, nvy - 1, 1), v(i + 1, nvy - 1, 0)))
+        n = nvx - 1
+        for j in range(nvy - 1):
+            patches.setdefault("walls", []).append(
+                "(%d %d %d %d)" % (v(n, j, 0), v(n, j + 1, 0),
+                                   v(n, j + 1, 1), v(n, j, 1)))
+        types = {"walls": "wall", "atmosphere": "patch", "front": "wedge",
+                 "back": "wedge", "outlet": "patch"}
+        out = [HEADER % "blockMeshDict", "scale 1;\n\nvertices\n(\n"]
+        out.append("\n".join(verts) + "\n);\n\nblocks\n(\n")
+        out.append("\n".join(blocks) + "\n);\n\nedges ();\n\nboundary\n(\n")
+        for name in ("outlet", "walls", "atmosphere", "front", "back"):
+            out.append("    %s\n    {\n        type %s;\n        faces\n"
+                       "        (\n%s\n        );\n    }\n"
+                       % (name, types[name],
+                          "\n".join("            " + f
+                                    for f in patches[name])))
+        # the collapsed faces on the axis: none are left, the patch is empty
+        out.append(");\n\ndefaultPatch\n{\n    name axis;\n    type empty;\n}"
+                   "\n\nmergePatchPairs ();\n")
+        return "".join(out)
+
     def set_fields_dict(self):
         return (HEADER % "setFieldsDict" +
                 "defaultFieldValues\n(\n    volScalarFieldValue alpha.grains 0\n);"
                 "\n\nregions\n(\n    boxToCell\n    {\n"
-                "        box (-1 -1 -1) (%.12g %.12g 2);\n"
+                "        box (-1 -1 %.12g) (%.12g %.12g %.12g);\n"
                 "        fieldValues\n        (\n"
                 "            volScalarFieldValue alpha.grains 1\n"
-                "        );\n    }\n);\n" % (self.W + 1, self.fill))
+                "        );\n    }\n);\n"
+                % (-self.W - 1, self.W + 1, self.fill, self.W + 2))
 
     def summary(self):
+        if self.axisymmetric:
+            res = ("%d cells (dx = %g d)" % (self.n_cells(), self.dx)
+                   if self.graded is None else
+                   "graded %d cells (dx = %g d at the orifice, %g d in the "
+                   "bulk)" % (self.n_cells(), self.dxOrifice, self.dx))
+            return ("cylinder D_s = %g d x %g d, %g-degree wedge, %d x %d "
+                    "cells, %s, fill %g d, orifice D = %g d (%d cells across "
+                    "its radius)" % (2 * self.W, self.H, WEDGE_ANGLE, self.N,
+                                     self.ny, res, self.fill, self.w,
+                                     int(round(self.w / 2 / self.dxOrifice))))
         if self.graded is None:
             s = ("silo %g d x %g d, %d x %d cells (dx = %g d), fill %g d, "
                  % (self.W, self.H, self.N, self.ny, self.dx, self.fill))
@@ -485,7 +626,7 @@ def read_silo_dict(case):
                             % (path, unknown[0], ", ".join(sorted(KEYS))))
     for k in KEYS:
         if k not in d and k not in ("separation", "preset", "cellsAcross",
-                                    "scheme") \
+                                    "scheme", "geometry") \
                 and k not in GRADED_KEYS:
             raise GeometryError("%s: missing entry '%s' (%s)"
                                 % (path, k, KEYS[k]))

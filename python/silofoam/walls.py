@@ -42,7 +42,7 @@ import numpy as np
 
 from .casecopy import (CaseCopyError, ascii_copy, wall_patches,
                        window_times)
-from .flowrate import PAPER_TIME_UNIT, case_units
+from .flowrate import PAPER_TIME_UNIT, case_units, require_planar
 from .foamfield import (read_internal_scalar, read_internal_vector,
                         read_owner, read_patch_values, read_patches)
 
@@ -163,6 +163,7 @@ def average_profiles(profiles, dz):
 
 
 def analyse(case, skip=PAPER_TIME_UNIT, end=None):
+    require_planar(case, "siloWallLoads (the planar Janssen fit)")
     d, g, rho_g = case_units(case)
     times = window_times(case, skip, end)
     work = ascii_copy(case, times, os.path.join(case, "wallLoads"))

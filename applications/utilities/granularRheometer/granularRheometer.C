@@ -5,10 +5,16 @@ Application
     granularRheometer
 
 Description
-    Evaluates the grain phase's viscosity model of a case under imposed
-    uniform simple shear U = (gammaDot y, 0, 0) and uniform pressure p, at
-    the (gammaDot, p) points of system/rheometerDict, and prints one line
-    per point:
+    Evaluates the grain phase's viscosity model of a case under an imposed
+    linear flow and uniform pressure p, at the (gammaDot, p) points of
+    system/rheometerDict, and prints one line per point.  The flow is
+        simpleShear             U = (gammaDot y, 0, 0)   (default)
+        axisymmetricStretching  U = gammaDot (-x/2, y, 0), with x the radius
+                                of an axisymmetric wedge mesh: the strain
+                                rate diag(-1/2, 1, -1/2) gammaDot includes
+                                the hoop strain u_r/r, so |gammaDot| =
+                                sqrt(3) gammaDot (sqrt(5/2) without it)
+    and each line reads
 
         rheometer gammaDot p nu eta spread
 
@@ -22,6 +28,7 @@ Usage
     \verbatim
         phase   grains;               // phase of transportProperties
         points  ((1 10) (0.01 1e-3) (5 0) (2 -1));   // (gammaDot p) pairs
+        flow    simpleShear;      // optional: or axisymmetricStretching
         write   false;    // optional: write the model's fields (nu, and
                           // e.g. the fluidity of nonlocalFluidity) of the
                           // last point to the start time directory
@@ -77,6 +84,13 @@ int main(int argc, char *argv[])
             IOobject::NO_WRITE
         )
     );
+    const bool stretching =
+        granularEntryChecks::readOptionalWord
+        (
+            rheometerDict, "flow", {"simpleShear", "axisymmetricStretching"},
+            "simpleShear"
+        ) == "axisymmetricStretching";
+
     const dictionary& phaseDict = transportProperties.subDict(phaseName);
     const scalar rho = phaseDict.get<scalar>("rho");
 
@@ -110,15 +124,31 @@ int main(int argc, char *argv[])
     {
         const scalar gammaDot = pt.first();
 
-        U.primitiveFieldRef() =
-            gammaDot*mesh.C().component(vector::Y)().primitiveField()
-           *vector(1, 0, 0);
+        // The imposed linear flow at the points x (cells, patch faces)
+        const auto flowAt = [=](const vectorField& x)
+        {
+            tmp<vectorField> tu(new vectorField(x.size(), Zero));
+            vectorField& u = tu.ref();
+            forAll(x, i)
+            {
+                u[i] =
+                    stretching
+                  ? gammaDot*vector(-0.5*x[i].x(), x[i].y(), 0)
+                  : gammaDot*vector(x[i].y(), 0, 0);
+            }
+            return tu;
+        };
+        U.primitiveFieldRef() = flowAt(mesh.C().primitiveField());
         forAll(U.boundaryField(), patchi)
         {
-            U.boundaryFieldRef()[patchi] ==
-                gammaDot*mesh.C().boundaryField()[patchi].component(vector::Y)
-               *vector(1, 0, 0);
+            // constraint patches (empty, wedge) follow the cells
+            if (!polyPatch::constraintType(mesh.boundary()[patchi].type()))
+            {
+                U.boundaryFieldRef()[patchi] ==
+                    flowAt(mesh.C().boundaryField()[patchi]);
+            }
         }
+        U.correctBoundaryConditions();
         p == dimensionedScalar("p", dimPressure, pt.second());
 
         model->correct();

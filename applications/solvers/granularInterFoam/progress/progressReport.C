@@ -3,6 +3,8 @@
 \*---------------------------------------------------------------------------*/
 
 #include "progressReport.H"
+#include "wedgePolyPatch.H"
+#include "mathematicalConstants.H"
 #include "fvMesh.H"
 #include "Time.H"
 #include <cstdio>
@@ -49,8 +51,25 @@ Foam::progressReport::progressReport
     }
     nextReport_ = interval_*(::floor(startTime_/interval_ + 1e-6) + 1);
 
-    // A 2-D slab: the depth is the extent of the empty direction
+    // An axisymmetric wedge: Q_hat of the whole circle, whose rate is the
+    // wedge's times pi/sin(half angle) (docs/units.md)
     const fvMesh& mesh = alpha.mesh();
+    scalar halfAngle = -1;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (isA<wedgePolyPatch>(pp) && pp.size())
+        {
+            halfAngle = ::acos(refCast<const wedgePolyPatch>(pp).cosAngle());
+        }
+    }
+    reduce(halfAngle, maxOp<scalar>());
+    if (halfAngle > 0 && rateScale_ > 0)
+    {
+        rateScale_ *= ::sin(halfAngle)/constant::mathematical::pi;
+        return;
+    }
+
+    // A 2-D slab: the depth is the extent of the empty direction
     const Vector<label>& geomD = mesh.geometricD();
     for (direction dir = 0; dir < vector::nComponents; ++dir)
     {

@@ -20,8 +20,20 @@ Foam::scalar Foam::outerIterationMonitor::lastResidual
     }
     if (mesh_.foundObject<volVectorField>(fieldName))
     {
+        // The geometric directions only: the solved-for z component of a
+        // wedge (the swirl, zero here) has a residual of round-off scale
         const List<SolverPerformance<vector>> sp(e->stream());
-        return cmptMax(sp.last().initialResidual());
+        const vector res(sp.last().initialResidual());
+        const Vector<label>& geomD = mesh_.geometricD();
+        scalar resMax = 0;
+        for (direction dir = 0; dir < vector::nComponents; ++dir)
+        {
+            if (geomD[dir] > 0)
+            {
+                resMax = max(resMax, res[dir]);
+            }
+        }
+        return resMax;
     }
     const List<SolverPerformance<scalar>> sp(e->stream());
     return sp.last().initialResidual();

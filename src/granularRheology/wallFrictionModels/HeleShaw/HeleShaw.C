@@ -4,6 +4,7 @@
 
 #include "HeleShaw.H"
 #include "granularEntryChecks.H"
+#include "wedgePolyPatch.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -36,6 +37,22 @@ Foam::wallFrictionModels::HeleShaw::HeleShaw
     using namespace granularEntryChecks;
 
     checkKeywords(dict, {"type", "F", "mu_w", "Wd", "Ureg"});
+
+    // The sink models the front and back walls of a thin slab: an
+    // axisymmetric (wedge) mesh has no such walls
+    for (const polyPatch& pp : alpha.mesh().boundaryMesh())
+    {
+        if (isA<wedgePolyPatch>(pp))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Dictionary " << dict.name() << ": type HeleShaw is the"
+                << " friction of the front and back walls of a planar slab;"
+                << " the mesh is axisymmetric (wedge patch " << pp.name()
+                << "), which has none." << nl
+                << "    allowed here: type none" << nl
+                << exit(FatalIOError);
+        }
+    }
 
     const bool hasF = dict.found("F");
     const bool hasMuW = dict.found("mu_w") || dict.found("Wd");

@@ -1,0 +1,194 @@
+"""Axisymmetric (wedge) silos: the hoop strain, the mesh and what refuses.
+
+1. The strain-rate invariant of mu(I) includes the hoop strain u_r/r.
+   granularRheometer imposes the axisymmetric stretching flow
+   U = a (-r/2, y, 0) (divergence-free in a cylinder) on silomesh's wedge,
+   where the strain rate is diag(-1/2, 1, -1/2) a and |gammaDot| =
+   sqrt(3) a; the model's nu must be the closed-form mu(I) viscosity at
+   that rate within 0.05 % in the cells off the axis (measured 2e-4 next
+   to the axis prisms, 1e-5 further out) and within 2 % in the prism cells
+   on the axis (measured 1.5 % low: the Gauss gradient of the collapsed
+   cell is first order there).  The same flow on the
+   planar slab has no hoop strain, |gammaDot| = sqrt(5/2) a, and must give
+   that instead: the two differ by 10 % in eta, so the check can fail.
+2. silomesh's cylinder: checkMesh passes, the axis patch is empty (its
+   faces collapse), the orifice edge lies on a face, every cell has a
+   positive volume, and the wedge's volume times pi/sin(angle/2) is the
+   cylinder's (to the cos(angle/2) of the wedge's chord).
+3. Bad input: an unknown geometry, two orifices, an odd cell count across
+   the diameter, and Hele-Shaw friction on the wedge are refused with the
+   entry named.
+"""
+
+import math
+import os
+import re
+import shutil
+
+import numpy as np
+import pytest
+
+from conftest import MEDIUM, ROOT, transport_properties
+from foamcase import (read_internal_scalar, read_internal_vector, run,
+                      write_dict)
+from silofoam import silomesh
+from silofoam.flowrate import geometry_factor
+
+A = 0.8         # stretch rate
+P = 10.0        # pressure: I = sqrt(3) A / sqrt(P) = 0.44, below the cap
+RHO = 1.0
+
+
+def eta_closed_form(rate, p=P, c=MEDIUM):
+    I = rate * c["d"] / math.sqrt(p / RHO)
+    mu = c["mu_s"] + c["dmu"] / (c["I0"] / I + 1)
+    return min(mu * p / rate, c["etaMax"])
+
+
+def silo_dict(case, geometry="axisymmetric", extra=""):
+    write_dict(os.path.join(case, "system", "siloDict"), {})
+    with open(os.path.join(case, "system", "siloDict"), "a") as f:
+        f.write("geometry %s;\nsiloWidth 8;\nsiloHeight 4;\nfillHeight 4;\n"
+                "nOrifices 1;\norificeWidth 2;\ncellsAcross 8;\n%s"
+                % (geometry, extra))
+
+
+def rheometer_case(case, geometry):
+    os.makedirs(os.path.join(case, "system"))
+    os.makedirs(os.path.join(case, "constant"))
+    silo_dict(case, geometry)
+    geo = silomesh.read_silo_dict(case)
+    with open(os.path.join(case, "system", "blockMeshDict"), "w") as f:
+        f.write(geo.block_mesh_dict())
+    write_dict(os.path.join(case, "system", "controlDict"), {
+        "application": "granularRheometer", "startFrom": "startTime",
+        "startTime": 0, "stopAt": "endTime", "endTime": 1, "deltaT": 1,
+        "writeControl": "timeStep", "writeInterval": 1,
+        "libs": '("libgranularRheology.so")'})
+    write_dict(os.path.join(case, "system", "fvSchemes"), {
+        "ddtSchemes": {"default": "Euler"},
+        "gradSchemes": {"default": "Gauss linear"},
+        "divSchemes": {"default": "none"},
+        "laplacianSchemes": {"default": "Gauss linear corrected"},
+        "interpolationSchemes": {"default": "linear"},
+        "snGradSchemes": {"default": "corrected"}})
+    write_dict(os.path.join(case, "system", "fvSolution"), {})
+    write_dict(os.path.join(case, "system", "rheometerDict"), {
+        "phase": "grains", "points": "((%r %r))" % (A, P),
+        "flow": "axisymmetricStretching", "write": "true"})
+    write_dict(os.path.join(case, "constant", "transportProperties"),
+               transport_properties(MEDIUM, rho_grains=RHO))
+    run("blockMesh", case, log="log.blockMesh")
+    run("granularRheometer", case, log="log.granularRheometer")
+    return read_internal_scalar(os.path.join(case, "0", "nu.grains"))
+
+
+@pytest.mark.parametrize("geometry, rate", [
+    ("axisymmetric", math.sqrt(3.0) * A),     # with the hoop strain
+    ("planar", math.sqrt(2.5) * A)])          # a slab has none
+def test_shear_rate_includes_hoop_strain(case_dir, geometry, rate):
+    nu = rheometer_case(case_dir, geometry)
+    eta = eta_closed_form(rate)
+    other = eta_closed_form(math.sqrt(5.5 - rate ** 2 / A ** 2) * A)
+    run("postProcess -func writeCellCentres -time 0", case_dir,
+        log="log.C")
+    r = read_internal_vector(os.path.join(case_dir, "0", "C"))[:, 0]
+    on_axis = r < r.min() + 1e-9        # the first cell column
+    err = np.abs(nu * RHO / eta - 1)
+    print("%s: eta %.6g .. %.6g, closed form %.6g (other geometry's %.6g);"
+          " max relative error %.2e off the axis, %.2e on it"
+          % (geometry, nu.min(), nu.max(), eta, other, err[~on_axis].max(),
+             err[on_axis].max()))
+    assert abs(other / eta - 1) > 0.05
+    assert err[~on_axis].max() <= 5e-4
+    assert err[on_axis].max() <= 0.02
+
+
+def test_cylinder_mesh(case_dir):
+    case = os.path.join(case_dir, "cyl")
+    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "cylinder"), case)
+    run("/usr/bin/python3 -m silofoam.silomesh .", case, log="log.silomesh")
+    run("blockMesh", case, log="log.blockMesh")
+    _, out = run("checkMesh", case, log="log.checkMesh")
+    assert "Mesh OK." in out
+    boundary = open(os.path.join(case, "constant", "polyMesh",
+                                 "boundary")).read()
+    axis = re.search(r"axis\s*\{([^}]*)\}", boundary).group(1)
+    assert re.search(r"type\s+empty;", axis)
+    assert re.search(r"nFaces\s+0;", axis)
+    for name in ("front", "back"):
+        block = re.search(r"\n\s*%s\s*\{([^}]*)\}" % name, boundary).group(1)
+        assert re.search(r"type\s+wedge;", block)
+    vol = re.search(r"Min volume = (\S+)\. Max volume = (\S+)\.\s+Total "
+                    r"volume = (\S+)\.", out)
+    assert float(vol.group(1)) > 0
+    geo = silomesh.read_silo_dict(case)
+    _, factor = geometry_factor(case)
+    half = math.radians(silomesh.WEDGE_ANGLE / 2)
+    full = math.pi * geo.W ** 2 * geo.H        # geo.W: the radius
+    assert float(vol.group(3)) * factor == pytest.approx(
+        full * math.cos(half), rel=1e-6)
+    # the orifice edge: the outlet patch ends on a face at r = D/2
+    faces = geo.x_faces()
+    assert min(abs(np.array(faces) - geo.w / 2)) < 1e-9
+    assert geo.patch_of_column(faces[0], faces[1]) == "outlet"
+
+
+@pytest.mark.parametrize("extra, texts", [
+    ("", None),
+    ("geometry axisymmetrical;\n", ["geometry", "axisymmetrical",
+                                     "planar, axisymmetric"]),
+])
+def test_geometry_entry(case_dir, extra, texts):
+    os.makedirs(os.path.join(case_dir, "system"))
+    with open(os.path.join(case_dir, "system", "siloDict"), "w") as f:
+        f.write("siloWidth 8;\nsiloHeight 4;\nfillHeight 4;\nnOrifices 1;\n"
+                "orificeWidth 2;\ncellsAcross 8;\n" + extra)
+    if texts is None:
+        assert silomesh.read_silo_dict(case_dir).geometry == "planar"
+        return
+    with pytest.raises(silomesh.GeometryError) as err:
+        silomesh.read_silo_dict(case_dir)
+    for t in texts:
+        assert t in str(err.value), t
+
+
+def test_cylinder_refuses_two_orifices(case_dir):
+    os.makedirs(os.path.join(case_dir, "system"))
+    with open(os.path.join(case_dir, "system", "siloDict"), "w") as f:
+        f.write("geometry axisymmetric;\nsiloWidth 8;\nsiloHeight 4;\n"
+                "fillHeight 4;\nnOrifices 2;\nseparation 2;\n"
+                "orificeWidth 2;\ncellsAcross 8;\n")
+    with pytest.raises(silomesh.GeometryError, match="nOrifices must be 1"):
+        silomesh.read_silo_dict(case_dir)
+
+
+def test_cylinder_refuses_odd_cells(case_dir):
+    os.makedirs(os.path.join(case_dir, "system"))
+    with open(os.path.join(case_dir, "system", "siloDict"), "w") as f:
+        f.write("geometry axisymmetric;\nsiloWidth 40;\nsiloHeight 40;\n"
+                "fillHeight 30;\nnOrifices 1;\norificeWidth 5;\n"
+                "orificeCells 5;\nbulkCellSize 2;\nrefinementMargin 2;\n"
+                "expansionRatio 1.2;\n")
+    with pytest.raises(silomesh.GeometryError,
+                       match="'orificeCells' = 5 must be even"):
+        silomesh.read_silo_dict(case_dir)
+
+
+def test_hele_shaw_refused_on_wedge(case_dir):
+    case = os.path.join(case_dir, "cyl")
+    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "cylinder"), case)
+    gp = os.path.join(case, "constant", "granularProperties")
+    text = open(gp).read()
+    text2 = re.sub(r"(?ms)^(wallFriction\s*\{\s*)type\s+none;",
+                   r"\g<1>type HeleShaw; F 0.05;", text)
+    assert text2 != text
+    open(gp, "w").write(text2)
+    run("/usr/bin/python3 -m silofoam.silomesh .", case, log="log.silomesh")
+    run("blockMesh", case, log="log.blockMesh")
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    code, out = run("granularInterFoam", case, log="log.granularInterFoam",
+                    check=False)
+    assert code != 0
+    for t in ("wallFriction", "HeleShaw", "axisymmetric", "type none"):
+        assert t in out, t
