@@ -24,7 +24,8 @@ zero-volume cell); the patches are ``walls`` (side wall and floor),
 The cell size is that of the planar silo with the same resolution
 entries (cellsAcross counts cells across the diameter, orificeCells
 across the orifice diameter; both must be even).  The flow rate of the
-whole cylinder is 360/WEDGE_ANGLE times the wedge's (docs/units.md).
+whole cylinder is pi/sin(WEDGE_ANGLE/2) times the wedge's (a cell spans
+the chord, not the arc; docs/units.md).
 
 Resolution: a ``preset`` name, an explicit uniform ``cellsAcross N``, or
 an explicit graded mesh (exactly one of the three):
@@ -88,8 +89,8 @@ GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
 #: (docs/numerics.md, docs/accuracy.md).  fast and accurate (graded,
 #: converged scheme, harmonic face viscosity) are the ones to use: fast is
 #: 6.8 % below the two-orifice grid limit in 54 s serial, accurate 4.6 %
-#: in about 4 minutes on 2 cores (one orifice: 7.9 % and 4.0 %).  The viscous-limit presets stay
-#: selectable for comparison.  With the paper's W = 9.375 d the uniform
+#: in about 4 minutes on 2 cores (one orifice: 7.9 % and 4.0 %).  The
+#: viscous-limit presets stay selectable for comparison.  With the paper's W = 9.375 d the uniform
 #: presets put 6, 8 and 12 cells across an orifice; below about 6 cells
 #: it stays on the creeping branch.
 #: The graded presets refine only around the openings (n cells across
@@ -452,86 +453,42 @@ class SiloGeometry:
                 return name
         return "walls"
 
-    def block_mesh_dict(self):
-        if self.axisymmetric:
-            return self._wedge_mesh_dict()
-        xs = [s[0] for s in self.xsegs] + [self.W]
-        ys = [s[0] for s in self.ysegs] + [self.H]
-        nvx, nvy = len(xs), len(ys)    # vertex columns and rows
-        dz = 1.0    # one grain diameter thick: flux = Q of a slab of width d
-
-        def v(i, j, k):
-            return (i * nvy + j) * 2 + k
-
-        verts = ["    (%.12g %.12g %.12g)" % (x, y, z)
-                 for x in xs for y in ys for z in (0.0, dz)]
-        blocks, patches = [], {}
-        for i, (xa, xb, ncx, ex) in enumerate(self.xsegs):
-            for j, (_, _, ncy, ey) in enumerate(self.ysegs):
-                blocks.append(
-                    "    hex (%d %d %d %d %d %d %d %d) (%d %d 1) "
-                    "simpleGrading (%.12g %.12g 1)"
-                    % (v(i, j, 0), v(i + 1, j, 0), v(i + 1, j + 1, 0),
-                       v(i, j + 1, 0), v(i, j, 1), v(i + 1, j, 1),
-                       v(i + 1, j + 1, 1), v(i, j + 1, 1), ncx, ncy, ex, ey))
-                patches.setdefault("frontAndBack", []).extend([
-                    "(%d %d %d %d)" % (v(i, j, 0), v(i, j + 1, 0),
-                                       v(i + 1, j + 1, 0), v(i + 1, j, 0)),
-                    "(%d %d %d %d)" % (v(i, j, 1), v(i + 1, j, 1),
-                                       v(i + 1, j + 1, 1), v(i, j + 1, 1))])
-            patches.setdefault(self.patch_of_column(xa, xb), []).append(
-                "(%d %d %d %d)" % (v(i, 0, 0), v(i + 1, 0, 0),
-                                   v(i + 1, 0, 1), v(i, 0, 1)))
-            patches.setdefault("atmosphere", []).append(
-                "(%d %d %d %d)" % (v(i, nvy - 1, 0), v(i, nvy - 1, 1),
-                                   v(i + 1, nvy - 1, 1), v(i + 1, nvy - 1, 0)))
-        n = nvx - 1
-        for j in range(nvy - 1):
-            patches["walls"].extend([
-                "(%d %d %d %d)" % (v(0, j, 0), v(0, j, 1), v(0, j + 1, 1),
-                                   v(0, j + 1, 0)),
-                "(%d %d %d %d)" % (v(n, j, 0), v(n, j + 1, 0),
-                                   v(n, j + 1, 1), v(n, j, 1))])
-        types = {"walls": "wall", "atmosphere": "patch",
-                 "frontAndBack": "empty"}
-        out = [HEADER % "blockMeshDict", "scale 1;\n\nvertices\n(\n"]
-        out.append("\n".join(verts) + "\n);\n\nblocks\n(\n")
-        out.append("\n".join(blocks) + "\n);\n\nedges ();\n\nboundary\n(\n")
-        order = [o[0] for o in self.openings] + ["walls", "atmosphere",
-                                                 "frontAndBack"]
-        for name in order:
-            out.append("    %s\n    {\n        type %s;\n        faces\n"
-                       "        (\n%s\n        );\n    }\n"
-                       % (name, types.get(name, "patch"),
-                          "\n".join("            " + f
-                                    for f in patches[name])))
-        out.append(");\n\nmergePatchPairs ();\n")
-        return "".join(out)
-
-    def _wedge_mesh_dict(self):
-        """The cylinder as a wedge of WEDGE_ANGLE about the y axis: the
-        point (r, y) sits at z = -+r tan(angle/2) on the front/back
-        wedge patches.  The axis points are shared, so the blocks next to
-        the axis are collapsed hexahedra (prisms) without an axis face."""
-        xs = [seg[0] for seg in self.xsegs] + [self.W]
-        ys = [seg[0] for seg in self.ysegs] + [self.H]
+    def _vertices(self, xs, ys):
+        """The blockMesh points and their index (i, j, k) -> point, k = 0
+        front, 1 back.  Planar: z = 0 and d (one grain diameter thick: the
+        flux is Q of a slab of width d).  Axisymmetric: the point at
+        radius r sits at (r cos(a/2), y, -+r sin(a/2)), a = WEDGE_ANGLE,
+        and the two axis points are one, so the blocks next to the axis
+        are collapsed hexahedra (prisms) without an axis face."""
         half = math.radians(WEDGE_ANGLE / 2)
         verts, index = [], {}
         for i, x in enumerate(xs):
             for j, y in enumerate(ys):
                 for k in (0, 1):
-                    if i == 0 and k == 1:
+                    if self.axisymmetric and i == 0 and k == 1:
                         index[i, j, k] = index[i, j, 0]
                         continue
                     index[i, j, k] = len(verts)
-                    z = (2 * k - 1) * x * math.sin(half)
-                    verts.append("    (%.12g %.12g %.12g)"
-                                 % (x * math.cos(half), y, z))
+                    if self.axisymmetric:
+                        p = (x * math.cos(half), y,
+                             (2 * k - 1) * x * math.sin(half))
+                    else:
+                        p = (x, y, float(k))
+                    verts.append("    (%.12g %.12g %.12g)" % p)
+        return verts, index
+
+    def block_mesh_dict(self):
+        xs = [s[0] for s in self.xsegs] + [self.W]
+        ys = [s[0] for s in self.ysegs] + [self.H]
+        nvx, nvy = len(xs), len(ys)    # vertex columns and rows
+        verts, index = self._vertices(xs, ys)
 
         def v(i, j, k):
             return index[i, j, k]
 
-        nvx, nvy = len(xs), len(ys)
+        # front and back: one empty patch (planar) or two wedges
+        front, back = (("front", "back") if self.axisymmetric
+                       else ("frontAndBack", "frontAndBack"))
         blocks, patches = [], {}
         for i, (xa, xb, ncx, ex) in enumerate(self.xsegs):
             for j, (_, _, ncy, ey) in enumerate(self.ysegs):
@@ -541,10 +498,10 @@ class SiloGeometry:
                     % (v(i, j, 0), v(i + 1, j, 0), v(i + 1, j + 1, 0),
                        v(i, j + 1, 0), v(i, j, 1), v(i + 1, j, 1),
                        v(i + 1, j + 1, 1), v(i, j + 1, 1), ncx, ncy, ex, ey))
-                patches.setdefault("front", []).append(
+                patches.setdefault(front, []).append(
                     "(%d %d %d %d)" % (v(i, j, 0), v(i, j + 1, 0),
                                        v(i + 1, j + 1, 0), v(i + 1, j, 0)))
-                patches.setdefault("back", []).append(
+                patches.setdefault(back, []).append(
                     "(%d %d %d %d)" % (v(i, j, 1), v(i + 1, j, 1),
                                        v(i + 1, j + 1, 1), v(i, j + 1, 1)))
             patches.setdefault(self.patch_of_column(xa, xb), []).append(
@@ -555,23 +512,33 @@ class SiloGeometry:
                                    v(i + 1, nvy - 1, 1), v(i + 1, nvy - 1, 0)))
         n = nvx - 1
         for j in range(nvy - 1):
+            if not self.axisymmetric:       # the left wall (not the axis)
+                patches.setdefault("walls", []).append(
+                    "(%d %d %d %d)" % (v(0, j, 0), v(0, j, 1),
+                                       v(0, j + 1, 1), v(0, j + 1, 0)))
             patches.setdefault("walls", []).append(
                 "(%d %d %d %d)" % (v(n, j, 0), v(n, j + 1, 0),
                                    v(n, j + 1, 1), v(n, j, 1)))
-        types = {"walls": "wall", "atmosphere": "patch", "front": "wedge",
-                 "back": "wedge", "outlet": "patch"}
+        types = {"walls": "wall", "atmosphere": "patch",
+                 "frontAndBack": "empty", "front": "wedge", "back": "wedge"}
         out = [HEADER % "blockMeshDict", "scale 1;\n\nvertices\n(\n"]
         out.append("\n".join(verts) + "\n);\n\nblocks\n(\n")
         out.append("\n".join(blocks) + "\n);\n\nedges ();\n\nboundary\n(\n")
-        for name in ("outlet", "walls", "atmosphere", "front", "back"):
+        order = ([o[0] for o in self.openings] + ["walls", "atmosphere"]
+                 + sorted({front, back}, key=(front, back).index))
+        for name in order:
             out.append("    %s\n    {\n        type %s;\n        faces\n"
                        "        (\n%s\n        );\n    }\n"
-                       % (name, types[name],
+                       % (name, types.get(name, "patch"),
                           "\n".join("            " + f
                                     for f in patches[name])))
-        # the collapsed faces on the axis: none are left, the patch is empty
-        out.append(");\n\ndefaultPatch\n{\n    name axis;\n    type empty;\n}"
-                   "\n\nmergePatchPairs ();\n")
+        out.append(");\n\n")
+        if self.axisymmetric:
+            # the collapsed faces on the axis: none is left, the patch is
+            # empty
+            out.append("defaultPatch\n{\n    name axis;\n    type empty;\n}"
+                       "\n\n")
+        out.append("mergePatchPairs ();\n")
         return "".join(out)
 
     def set_fields_dict(self):

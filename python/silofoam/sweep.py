@@ -17,7 +17,10 @@ that flowing state with the swept settings to --end-time; the flow rate
 is fitted over t >= T + 4.
 
 Results: <sweep>/results.csv and results.png; for beverloo also the fit
-Q_hat = C (W/d - k)^1.5 with standard errors (scipy curve_fit).
+Q_hat = C (W/d - k)^1.5 with standard errors (scipy curve_fit); for
+cylinder (the axisymmetric tutorial, orifice diameter D) the 3-D law
+Q_hat = C (D/d - k)^2.5; with 4 or more widths also a fit with the
+exponent free.
 """
 
 import argparse
@@ -48,7 +51,14 @@ SWEEPS = {
                  [4.6875, 7.03125, 9.375, 14.0625, 18.75]),
     "dip": ("twoOrifice", "separation",
             [0.0, 2.34375, 4.6875, 9.375, 18.75, 28.125, 42.1875]),
+    # the axisymmetric cylinder: D from 7 d up (at the fast preset a
+    # smaller orifice puts the viscous number of its cells above 50)
+    "cylinder": ("cylinder", "orificeWidth",
+                 [7.03125, 9.375, 11.71875, 14.0625, 18.75]),
 }
+#: Beverloo exponent of each Beverloo-type sweep: (W - k)^1.5 for the
+#: planar slab, (D - k)^2.5 for the cylinder
+BEVERLOO_EXPONENT = {"beverloo": 1.5, "cylinder": 2.5}
 
 
 def _edit(path, key, value):
@@ -197,15 +207,32 @@ def run_case(case, np_, flowing_start=None, end_time=None, skip=None):
     return proc.returncode, time.time() - t0
 
 
-def beverloo_fit(W, Q):
+def beverloo_fit(W, Q, exponent=1.5):
+    """C, dC, k, dk of Q = C (W - k)^exponent."""
     from scipy.optimize import curve_fit
 
     def f(w, C, k):
-        return C * np.clip(w - k, 0, None) ** 1.5
+        return C * np.clip(w - k, 0, None) ** exponent
 
     (C, k), cov = curve_fit(f, W, Q, p0=(1.0, 1.5))
     err = np.sqrt(np.diag(cov))
     return C, err[0], k, err[1]
+
+
+def beverloo_fit_free(W, Q, exponent=1.5):
+    """C, k and the exponent n of Q = C (W - k)^n, with their standard
+    errors (needs at least 4 widths), starting from the fixed-exponent
+    fit."""
+    from scipy.optimize import curve_fit
+
+    def f(w, C, k, n):
+        return C * np.clip(w - k, 1e-12, None) ** n
+
+    C0, _, k0, _ = beverloo_fit(W, Q, exponent)
+    p, cov = curve_fit(f, W, Q, p0=(C0, k0, exponent), maxfev=20000)
+    err = np.sqrt(np.diag(cov))
+    return dict(C=p[0], C_err=err[0], k=p[1], k_err=err[1], n=p[2],
+                n_err=err[2])
 
 
 def main(argv=None):
@@ -254,7 +281,7 @@ def main(argv=None):
     tutorial, key, values = SWEEPS[a.sweep]
     if a.values:
         values = [float(v) for v in a.values.split(",")]
-    name = a.sweep if a.sweep == "beverloo" else "dip_" + a.friction
+    name = a.sweep if a.sweep in BEVERLOO_EXPONENT else "dip_" + a.friction
     if a.wall_friction is not None:
         name += "_F%g" % a.wall_friction
     if a.phi_g is not None:
@@ -334,14 +361,22 @@ def main(argv=None):
     if a.single_limit is not None:
         summary["doubled_single"] = 2 * a.single_limit
     fit_rows = [r for r in rows if r[0] >= a.fit_wmin]
-    if a.sweep == "beverloo" and len(fit_rows) >= 3:
+    if a.sweep in BEVERLOO_EXPONENT and len(fit_rows) >= 3:
         W = np.array([r[0] for r in fit_rows])
         Q = np.array([r[1] for r in fit_rows])
-        C, dC, k, dk = beverloo_fit(W, Q)
+        n = BEVERLOO_EXPONENT[a.sweep]
+        C, dC, k, dk = beverloo_fit(W, Q, n)
         summary.update({"C": C, "C_err": dC, "k": k, "k_err": dk,
-                        "fit_wmin": a.fit_wmin})
-        print("Beverloo fit: C = %.4f +- %.4f, k = %.3f +- %.3f"
-              % (C, dC, k, dk))
+                        "exponent": n, "fit_wmin": a.fit_wmin})
+        print("Beverloo fit (exponent %g): C = %.4f +- %.4f, k = %.3f +- "
+              "%.3f" % (n, C, dC, k, dk))
+        if len(fit_rows) >= 4:
+            free = beverloo_fit_free(W, Q, n)
+            summary["free_exponent"] = free
+            print("free exponent: n = %.3f +- %.3f, C = %.4f +- %.4f, "
+                  "k = %.3f +- %.3f" % (free["n"], free["n_err"], free["C"],
+                                        free["C_err"], free["k"],
+                                        free["k_err"]))
     with open(os.path.join(top, "results.json"), "w") as f:
         json.dump(summary, f, indent=2)
     plot(top, key, rows, summary)
@@ -363,15 +398,16 @@ def plot(top, key, rows, summary):
     x = np.array([r[0] for r in rows])
     q = np.array([r[1] for r in rows])
     if "C" in summary:
+        n = summary["exponent"]
         fig, ax = plt.subplots(1, 2, figsize=(10, 4))
         ww = np.linspace(max(summary["k"], 0), x.max() * 1.05, 100)
-        ax[0].plot(x, q ** (2 / 3), "ko")
-        ax[0].plot(ww, (summary["C"] * (ww - summary["k"]) ** 1.5)
-                   ** (2 / 3), "r-")
-        ax[0].set_ylabel(r"$\hat Q^{2/3}$")
+        ax[0].plot(x, q ** (1 / n), "ko")
+        ax[0].plot(ww, (summary["C"] * (ww - summary["k"]) ** n)
+                   ** (1 / n), "r-")
+        ax[0].set_ylabel(r"$\hat Q^{1/%g}$" % n)
         ax[1].plot(x, q, "ko", label="simulation")
-        ax[1].plot(ww, summary["C"] * (ww - summary["k"]) ** 1.5, "r-",
-                   label="C (W/d - k)^1.5, k = %.2f" % summary["k"])
+        ax[1].plot(ww, summary["C"] * (ww - summary["k"]) ** n, "r-",
+                   label="C (W/d - k)^%g, k = %.2f" % (n, summary["k"]))
         ax[1].set_ylabel(r"$\hat Q$")
         ax[1].legend()
         for a_ in ax:

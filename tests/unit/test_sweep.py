@@ -18,6 +18,27 @@ def test_beverloo_fit_recovers_parameters():
     assert k == pytest.approx(1.8, rel=1e-6)
 
 
+def test_free_exponent_fit_recovers_parameters():
+    D = np.array([7.03125, 9.375, 11.71875, 14.0625, 18.75])
+    Q = 0.6 * (D - 1.3) ** 2.5
+    free = sweep.beverloo_fit_free(D, Q, 2.5)
+    assert free["n"] == pytest.approx(2.5, abs=1e-4)
+    assert free["k"] == pytest.approx(1.3, abs=1e-3)
+    # and from the planar exponent as the start: the data decide
+    assert sweep.beverloo_fit_free(D, Q, 1.5)["n"] == pytest.approx(2.5,
+                                                                   abs=1e-3)
+
+
+def test_cylinder_sweep_sets_up_cases(tmp_path):
+    top = str(tmp_path / "cyl")
+    assert sweep.main(["cylinder", "--values", "9.375", "--dir", top,
+                       "--preset", "fast", "--emit-slurm"]) == 0
+    silo = read(os.path.join(top, "orificeWidth_9.375", "system",
+                             "siloDict"))
+    assert silo["geometry"] == "axisymmetric"
+    assert silo["orificeWidth"] == 9.375 and silo["preset"] == "fast"
+
+
 def test_emit_slurm_sets_up_cases(tmp_path):
     top = str(tmp_path / "bev")
     assert sweep.main(["beverloo", "--values", "4.6875,9.375", "--dir", top,
