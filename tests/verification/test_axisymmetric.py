@@ -18,6 +18,8 @@
 3. Bad input: an unknown geometry, two orifices, an odd cell count across
    the diameter, and Hele-Shaw friction on the wedge are refused with the
    entry named.
+4. Nonlocal fluidity and dilatancy run on the cylinder (t = 0 ... 1) with
+   the grain mass balance closed to 1e-6.
 """
 
 import math
@@ -192,3 +194,23 @@ def test_hele_shaw_refused_on_wedge(case_dir):
     assert code != 0
     for t in ("wallFriction", "HeleShaw", "axisymmetric", "type none"):
         assert t in out, t
+
+
+@pytest.mark.parametrize("model", ["nonlocal", "dilatancy"])
+def test_extensions_run_on_the_wedge(model):
+    """Nonlocal fluidity and dilatancy on the cylinder, t = 0 ... 1: the
+    run completes, the grains drain and the grain mass balance closes."""
+    from silocase import DILATANCY_ON, edit, silo_case
+    from silofoam import flowrate
+    case = silo_case("test_axisymmetric", "extension_" + model,
+                     tutorial="cylinder", control={"endTime": 1},
+                     model="nonlocalFluidity" if model == "nonlocal"
+                     else None)
+    if model == "dilatancy":
+        edit(case, "constant/granularProperties", *DILATANCY_ON)
+    run("granularInterFoam", case, log="log.granularInterFoam")
+    res, _ = flowrate.analyse(case, ["outlet"], t_skip=0.5)
+    print("%s on the wedge: Q_hat(t = 0.5 ... 1) = %.2f, mass balance %.1e"
+          % (model, res["Q_hat"], res["mass_balance_rel_error"]))
+    assert res["Q_hat"] > 1
+    assert res["mass_balance_rel_error"] < 1e-6
