@@ -9,11 +9,10 @@ win where times overlap), and reports
   Q_hat = Q/sqrt(g d^5), Q the grain volume rate through a slab of
   thickness d (the mesh is one grain diameter thick) or, for an
   axisymmetric silo (siloDict geometry axisymmetric), out of the whole
-  cylinder: the wedge's rate times pi/sin(angle/2) (docs/units.md); from a
-  least-squares
-  line through the grain volume for t >= tSkip, with the standard error of
-  the slope; the slopes of the window's two halves and a steadiness flag
-  (they agree within --steady-tol); the mass balance
+  cylinder: the wedge's rate times pi/sin(angle/2) (docs/units.md); Q from
+  a least-squares line through the grain volume for t >= tSkip, with the
+  standard error of the slope; the slopes of the window's two halves and
+  a steadiness flag (they agree within --steady-tol); the mass balance
   max|V(t) + outflow(t) - V(0)|/V(0), with outflow the time integral of the
   grain flux the alpha equation used (alphaPhi0), which must close to 1e-6.
 
