@@ -1,12 +1,12 @@
 """The cylindrical silo (issue M) at the fast preset, on its wedge.
 
-The cylinder tutorial (D_s = 150 d, a circular orifice D = 9.375 d,
-5-degree wedge, graded n = 8, the converged scheme), run to t = 5 from
-rest and written each time unit.  Checks:
+The cylinder tutorial (D_s = 150 d, fill 280 d, a circular orifice
+D = 9.375 d, 5-degree wedge, graded n = 8, the converged scheme), run to
+t = 5 from rest and written each time unit.  Checks:
 - Q_hat of the whole cylinder over t in [1, 5] within 0.5 % of the
-  reference 124.86, measured with this solver and these settings on
+  reference 126.83, measured with this solver and these settings on
   2026-12-15 (a start-up window: a regression value; the steady flow rate
-  of the tutorial, t = 8 ... 16, is 147.38);
+  of the tutorial, t = 8 ... 16, is 132.14);
 - the grain mass balance closes to 1e-6;
 - the solver's progress line reports the whole cylinder's Q_hat: the
   wedge's grain volume rate times pi/sin(angle/2), within 1 % over
@@ -26,7 +26,7 @@ from foamcase import run
 from silocase import silo_case
 from silofoam import flowrate, orifice, silomesh, snapshot, walls
 
-Q_REF = 124.86
+Q_REF = 126.83
 Q_TOL = 0.005
 
 

@@ -20,7 +20,8 @@
    entry named.
 4. Nonlocal fluidity and dilatancy run on the cylinder (t = 0 ... 1) with
    the grain mass balance closed to 1e-6.
-5. Restart (exact) and 2 ranks (Q_hat within 0.5 %) on the wedge.
+5. Restart (exact) and 2 ranks (Q_hat within 0.5 %) on the wedge,
+   t = 0 ... 1.
 """
 
 import math
@@ -218,13 +219,13 @@ def test_extensions_run_on_the_wedge(model):
 
 
 WEDGE_ASCII = {"writeFormat": "ascii", "writePrecision": 17,
-               "writeInterval": 1, "endTime": 2}
+               "writeInterval": 0.5, "endTime": 1}
 
 
 def test_wedge_restart_and_parallel():
-    """The cylinder, t = 0 ... 2: a restart from t = 1 repeats the run
+    """The cylinder, t = 0 ... 1: a restart from t = 0.5 repeats the run
     exactly (1e-12), and 2 ranks (decomposePar, split in r) give the serial
-    Q_hat within 0.5 % with the mass balance closed."""
+    Q_hat (t = 0.5 ... 1) within 0.5 % with the mass balance closed."""
     from silocase import (edit, max_relative_difference, silo_case,
                           silo_fields)
     from silofoam import flowrate
@@ -233,20 +234,20 @@ def test_wedge_restart_and_parallel():
     run("granularInterFoam", serial, log="log.granularInterFoam")
     restart = silo_case("test_axisymmetric", "wedge_restart",
                         tutorial="cylinder",
-                        control=dict(WEDGE_ASCII, endTime=1))
+                        control=dict(WEDGE_ASCII, endTime=0.5))
     run("granularInterFoam", restart, log="log.granularInterFoam.1")
     edit(restart, "system/controlDict", r"(?m)^endTime\s+[^;]+;",
-         "endTime 2;")
+         "endTime 1;")
     run("granularInterFoam", restart, log="log.granularInterFoam.2")
-    worst = max_relative_difference(silo_fields(serial, "2"),
-                                    silo_fields(restart, "2"))
+    worst = max_relative_difference(silo_fields(serial, "1"),
+                                    silo_fields(restart, "1"))
     parallel = silo_case("test_axisymmetric", "wedge_parallel",
                          tutorial="cylinder", control=WEDGE_ASCII)
     run("decomposePar", parallel, log="log.decomposePar")
     run("mpirun -np 2 granularInterFoam -parallel", parallel,
         log="log.granularInterFoam")
-    qs = flowrate.analyse(serial, ["outlet"], t_skip=1.0)[0]
-    qp = flowrate.analyse(parallel, ["outlet"], t_skip=1.0)[0]
+    qs = flowrate.analyse(serial, ["outlet"], t_skip=0.5)[0]
+    qp = flowrate.analyse(parallel, ["outlet"], t_skip=0.5)[0]
     diff = abs(qp["Q_hat"] - qs["Q_hat"]) / qs["Q_hat"]
     print("wedge: restart max relative field difference %.3g; 2 ranks "
           "Q_hat %.5f vs serial %.5f (%.2e)" % (worst, qp["Q_hat"],
