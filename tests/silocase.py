@@ -76,3 +76,24 @@ def max_relative_difference(a, b):
     import numpy as np
     return max(np.max(np.abs(a[k] - b[k])) / max(np.max(np.abs(a[k])),
                                                   1e-300) for k in a)
+
+
+def progress_lines(case, end):
+    """The solver's progress lines of a run to t = end: one (t, outer
+    iterations per step, Q_hat, t0, t1) per time unit, t0 ... t1 the
+    interval of its Q_hat."""
+    with open(os.path.join(case, "log.granularInterFoam")) as f:
+        log = f.read()
+    return [tuple(float(x) for x in m) for m in re.findall(
+        r"(?m)^Progress: t = (\S+) / %g .*outer/step (\S+)  Q_hat (\S+) "
+        r"\(t = (\S+) \.\.\. (\S+)\)" % end, log)]
+
+
+def grain_volume_rate(case, t0, t1):
+    """The mesh's grain volume lost per time unit between t0 and t1,
+    from the logged grain volume."""
+    import numpy as np
+    from silofoam import flowrate
+    vol = flowrate.read_series(case, "grainVolume")
+    V0, V1 = (np.interp(t, vol[:, 0], vol[:, 1]) for t in (t0, t1))
+    return (V0 - V1) / (t1 - t0)

@@ -17,13 +17,11 @@ t = 5 from rest and written each time unit.  Checks:
 
 import math
 import os
-import re
 
-import numpy as np
 import pytest
 
 from foamcase import run
-from silocase import silo_case
+from silocase import grain_volume_rate, progress_lines, silo_case
 from silofoam import flowrate, orifice, silomesh, snapshot, walls
 
 Q_REF = 126.83
@@ -52,17 +50,12 @@ def test_mass_balance(cylinder):
 
 def test_progress_line_is_the_whole_cylinder(cylinder):
     case, _ = cylinder
-    log = open(os.path.join(case, "log.granularInterFoam")).read()
-    progress = re.findall(r"(?m)^Progress: t = (\S+) / 5 .*Q_hat (\S+) "
-                          r"\(t = (\S+) \.\.\. (\S+)\)", log)
-    assert [round(float(p[0])) for p in progress] == [1, 2, 3, 4, 5]
-    vol = flowrate.read_series(case, "grainVolume")
-    t0, t1 = float(progress[-1][2]), float(progress[-1][3])
-    V0 = np.interp(t0, vol[:, 0], vol[:, 1])
-    V1 = np.interp(t1, vol[:, 0], vol[:, 1])
+    progress = progress_lines(case, 5)
+    assert [round(p[0]) for p in progress] == [1, 2, 3, 4, 5]
+    _, _, q, t0, t1 = progress[-1]
     factor = math.pi / math.sin(math.radians(silomesh.WEDGE_ANGLE / 2))
-    assert float(progress[-1][1]) == pytest.approx(
-        factor * (V0 - V1) / (t1 - t0), rel=0.01)
+    assert q == pytest.approx(factor * grain_volume_rate(case, t0, t1),
+                              rel=0.01)
 
 
 def test_outputs(cylinder):

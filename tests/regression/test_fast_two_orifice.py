@@ -26,7 +26,7 @@ import numpy as np
 import pytest
 
 from foamcase import run
-from silocase import silo_case
+from silocase import grain_volume_rate, progress_lines, silo_case
 from silofoam import flowrate, orifice, snapshot, walls
 
 Q_REF = 46.35
@@ -59,18 +59,12 @@ def test_outer_iterations_and_progress_line(fast_silo):
     steps = len(re.findall(r"(?m)^Time = ", log))
     outer = re.findall(r"(?m)^Outer iterations: (\d+) of 4", log)
     assert len(outer) == steps and set(outer) == {"4"}
-    progress = re.findall(r"(?m)^Progress: t = (\S+) / 5 .*outer/step "
-                          r"(\S+)  Q_hat (\S+) \(t = (\S+) \.\.\. (\S+)\)",
-                          log)
-    assert [round(float(p[0])) for p in progress] == [1, 2, 3, 4, 5]
-    assert all(float(p[1]) == 4 for p in progress)
+    progress = progress_lines(case, 5)
+    assert [round(p[0]) for p in progress] == [1, 2, 3, 4, 5]
+    assert all(p[1] == 4 for p in progress)
     # the last interval's Q_hat against the logged grain volume
-    vol = flowrate.read_series(case, "grainVolume")
-    t0, t1 = float(progress[-1][3]), float(progress[-1][4])
-    V0 = np.interp(t0, vol[:, 0], vol[:, 1])
-    V1 = np.interp(t1, vol[:, 0], vol[:, 1])
-    assert float(progress[-1][2]) == pytest.approx((V0 - V1) / (t1 - t0),
-                                                   rel=0.01)
+    _, _, q, t0, t1 = progress[-1]
+    assert q == pytest.approx(grain_volume_rate(case, t0, t1), rel=0.01)
 
 
 def test_orifice_profile(fast_silo):

@@ -38,11 +38,18 @@ def reference_eta(gamma, p, c=MEDIUM, rho=RHO):
     return min(mu * p / gamma, c["etaMax"])
 
 
-def make_rheometer_case(path, coeffs=None, rho=RHO, model="muI"):
-    allPatch = {"box": ("patch", ["xmin", "xmax", "ymin", "ymax", "zmin",
-                                  "zmax"], {})}
-    write_dict(os.path.join(path, "system", "blockMeshDict"),
-               block_box(3, 3, 3, 1, 1, 1, allPatch))
+def make_rheometer_case(path, coeffs=None, rho=RHO, model="muI",
+                        block_mesh=None, rheometer=None):
+    """A meshed rheometer case: a 3x3x3 box, or the blockMeshDict text
+    block_mesh; rheometer: entries added to the rheometerDict."""
+    if block_mesh is None:
+        allPatch = {"box": ("patch", ["xmin", "xmax", "ymin", "ymax",
+                                      "zmin", "zmax"], {})}
+        write_dict(os.path.join(path, "system", "blockMeshDict"),
+                   block_box(3, 3, 3, 1, 1, 1, allPatch))
+    else:
+        with open(os.path.join(path, "system", "blockMeshDict"), "w") as f:
+            f.write(block_mesh)
     write_dict(os.path.join(path, "system", "controlDict"), {
         "application": "granularRheometer", "startFrom": "startTime",
         "startTime": 0, "stopAt": "endTime", "endTime": 1, "deltaT": 1,
@@ -56,9 +63,10 @@ def make_rheometer_case(path, coeffs=None, rho=RHO, model="muI"):
         "interpolationSchemes": {"default": "linear"},
         "snGradSchemes": {"default": "corrected"}})
     write_dict(os.path.join(path, "system", "fvSolution"), {})
-    write_dict(os.path.join(path, "system", "rheometerDict"), {
+    write_dict(os.path.join(path, "system", "rheometerDict"), dict({
         "phase": "grains",
-        "points": "(" + " ".join("(%r %r)" % pt for pt in POINTS) + ")"})
+        "points": "(" + " ".join("(%r %r)" % pt for pt in POINTS) + ")"},
+        **(rheometer or {})))
     write_dict(os.path.join(path, "constant", "transportProperties"),
                transport_properties(coeffs, rho_grains=rho, model=model))
     run("blockMesh", path, log="log.blockMesh")

@@ -32,9 +32,10 @@ import shutil
 import numpy as np
 import pytest
 
-from conftest import MEDIUM, ROOT, transport_properties
+from conftest import MEDIUM, ROOT
 from foamcase import (read_internal_scalar, read_internal_vector, run,
                       write_dict)
+from unit.test_rheometer import make_rheometer_case
 from silofoam import silomesh
 from silofoam.flowrate import geometry_factor
 
@@ -58,31 +59,12 @@ def silo_dict(case, geometry="axisymmetric", extra=""):
 
 
 def rheometer_case(case, geometry):
-    os.makedirs(os.path.join(case, "system"))
-    os.makedirs(os.path.join(case, "constant"))
     silo_dict(case, geometry)
-    geo = silomesh.read_silo_dict(case)
-    with open(os.path.join(case, "system", "blockMeshDict"), "w") as f:
-        f.write(geo.block_mesh_dict())
-    write_dict(os.path.join(case, "system", "controlDict"), {
-        "application": "granularRheometer", "startFrom": "startTime",
-        "startTime": 0, "stopAt": "endTime", "endTime": 1, "deltaT": 1,
-        "writeControl": "timeStep", "writeInterval": 1,
-        "libs": '("libgranularRheology.so")'})
-    write_dict(os.path.join(case, "system", "fvSchemes"), {
-        "ddtSchemes": {"default": "Euler"},
-        "gradSchemes": {"default": "Gauss linear"},
-        "divSchemes": {"default": "none"},
-        "laplacianSchemes": {"default": "Gauss linear corrected"},
-        "interpolationSchemes": {"default": "linear"},
-        "snGradSchemes": {"default": "corrected"}})
-    write_dict(os.path.join(case, "system", "fvSolution"), {})
-    write_dict(os.path.join(case, "system", "rheometerDict"), {
-        "phase": "grains", "points": "((%r %r))" % (A, P),
-        "flow": "axisymmetricStretching", "write": "true"})
-    write_dict(os.path.join(case, "constant", "transportProperties"),
-               transport_properties(MEDIUM, rho_grains=RHO))
-    run("blockMesh", case, log="log.blockMesh")
+    make_rheometer_case(
+        case, coeffs=MEDIUM, rho=RHO,
+        block_mesh=silomesh.read_silo_dict(case).block_mesh_dict(),
+        rheometer={"points": "((%r %r))" % (A, P),
+                   "flow": "axisymmetricStretching", "write": "true"})
     run("granularRheometer", case, log="log.granularRheometer")
     return read_internal_scalar(os.path.join(case, "0", "nu.grains"))
 

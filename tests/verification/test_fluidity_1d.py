@@ -29,6 +29,7 @@ import pytest
 
 from conftest import MEDIUM
 from foamcase import block_box, read_internal_scalar, run, write_dict
+from silocase import edit
 from unit.test_rheometer import make_rheometer_case
 
 H = 10.0
@@ -115,12 +116,8 @@ def test_fluidity_wall_type_must_match_field_file(case_dir):
     """A g file written with g = 0 walls (fixedValue) is refused when
     wallFluidity says zeroGradient: the file would silently win."""
     solve_channel(case_dir, 20, 0.5 * H, wall_fluidity="zero")
-    tp = os.path.join(case_dir, "constant", "transportProperties")
-    with open(tp) as f:
-        text = f.read()
-    assert "wallFluidity" in text
-    with open(tp, "w") as f:
-        f.write(text.replace("zero;", "zeroGradient;"))
+    edit(case_dir, "constant/transportProperties", r"wallFluidity\s+zero;",
+         "wallFluidity zeroGradient;")
     code, out = run("granularRheometer", case_dir, log="log.again",
                     check=False)
     assert code != 0
