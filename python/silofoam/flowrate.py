@@ -30,7 +30,7 @@ import sys
 import numpy as np
 
 from . import discretisation, silomesh
-from .foamdict import FoamDictError, read
+from .foamdict import read
 
 PAPER_TIME_UNIT = math.sqrt(15.0)
 
@@ -75,30 +75,6 @@ def case_units(case):
     return d, g, rho
 
 
-def geometry_factor(case):
-    """(geometry, factor): the whole silo's volume per mesh volume, 1 for
-    the planar slab, pi/sin(angle/2) for silomesh's axisymmetric wedge
-    (its cells span 2 r sin(angle/2) of the circumference 2 pi r)."""
-    try:
-        silo = read(os.path.join(case, "system", "siloDict"))
-    except (OSError, FoamDictError):
-        return "planar", 1.0
-    geometry = silo.get("geometry", "planar")
-    if geometry == "axisymmetric":
-        half = math.radians(silomesh.WEDGE_ANGLE / 2)
-        return geometry, math.pi / math.sin(half)
-    return geometry, 1.0
-
-
-def require_planar(case, what):
-    """ValueError unless the case is a planar silo (or has no siloDict)."""
-    geometry, _ = geometry_factor(case)
-    if geometry != "planar":
-        raise ValueError("%s is for planar silos; %s has geometry %s"
-                         % (what, os.path.join(case, "system", "siloDict"),
-                            geometry))
-
-
 def fit_line(t, v):
     A = np.vstack([t, np.ones_like(t)]).T
     coef, res, _, _ = np.linalg.lstsq(A, v, rcond=None)
@@ -123,7 +99,7 @@ def analyse(case, outlets, t_skip=PAPER_TIME_UNIT, t_end=None,
             if len(s) != len(tf) or np.max(np.abs(s[:, 0] - tf)) > 1e-9:
                 raise FlowRateError("outlet logs have different times")
             flux = flux + s[:, 1]
-    geometry, factor = geometry_factor(case)
+    geometry, factor = silomesh.geometry_factor(case)
     scale = math.sqrt(g * d ** 5) / factor
 
     # Mass balance: V(t) + integral of outflow = V(0)

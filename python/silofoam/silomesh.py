@@ -59,7 +59,8 @@ import sys
 
 from .foamdict import FoamDictError, read
 
-__all__ = ["SiloGeometry", "GeometryError", "read_silo_dict", "write_case_dicts"]
+__all__ = ["SiloGeometry", "GeometryError", "read_silo_dict", "write_case_dicts",
+           "geometry_factor", "require_planar"]
 
 KEYS = {
     "siloWidth": "silo width (d)",
@@ -579,6 +580,30 @@ class SiloGeometry:
 
     def outlet_patches(self):
         return [o[0] for o in self.openings]
+
+
+def geometry_factor(case):
+    """(geometry, factor): the whole silo's volume per mesh volume, 1 for
+    the planar slab, pi/sin(angle/2) for silomesh's axisymmetric wedge
+    (its cells span 2 r sin(angle/2) of the circumference 2 pi r)."""
+    try:
+        silo = read(os.path.join(case, "system", "siloDict"))
+    except (OSError, FoamDictError):
+        return "planar", 1.0
+    geometry = silo.get("geometry", "planar")
+    if geometry == "axisymmetric":
+        half = math.radians(WEDGE_ANGLE / 2)
+        return geometry, math.pi / math.sin(half)
+    return geometry, 1.0
+
+
+def require_planar(case, what):
+    """ValueError unless the case is a planar silo (or has no siloDict)."""
+    geometry, _ = geometry_factor(case)
+    if geometry != "planar":
+        raise ValueError("%s is for planar silos; %s has geometry %s"
+                         % (what, os.path.join(case, "system", "siloDict"),
+                            geometry))
 
 
 def read_silo_dict(case):

@@ -42,9 +42,10 @@ import numpy as np
 
 from .casecopy import (CaseCopyError, ascii_copy, wall_patches,
                        window_times)
-from .flowrate import PAPER_TIME_UNIT, case_units, require_planar
+from .flowrate import PAPER_TIME_UNIT, case_units
 from .foamfield import (read_internal_scalar, read_internal_vector,
                         read_owner, read_patch_values, read_patches)
+from .silomesh import require_planar
 
 __all__ = ["janssen", "fit_janssen", "side_wall_profiles", "main"]
 

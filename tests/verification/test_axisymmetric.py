@@ -37,7 +37,6 @@ from foamcase import (read_internal_scalar, read_internal_vector, run,
                       write_dict)
 from unit.test_rheometer import make_rheometer_case
 from silofoam import silomesh
-from silofoam.flowrate import geometry_factor
 
 A = 0.8         # stretch rate
 P = 10.0        # pressure: I = sqrt(3) A / sqrt(P) = 0.44, below the cap
@@ -109,7 +108,7 @@ def test_cylinder_mesh(case_dir):
                     r"volume = (\S+)\.", out)
     assert float(vol.group(1)) > 0
     geo = silomesh.read_silo_dict(case)
-    _, factor = geometry_factor(case)
+    _, factor = silomesh.geometry_factor(case)
     half = math.radians(silomesh.WEDGE_ANGLE / 2)
     full = math.pi * geo.W ** 2 * geo.H        # geo.W: the radius
     assert float(vol.group(3)) * factor == pytest.approx(
