@@ -27,6 +27,24 @@ across the orifice diameter; both must be even).  The flow rate of the
 whole cylinder is pi/sin(WEDGE_ANGLE/2) times the wedge's (a cell spans
 the chord, not the arc; docs/units.md).
 
+Conical hoppers (``hopperHalfAngle theta;``, axisymmetric only): the
+cylinder's lower part becomes a cone of half-angle theta (from the
+axis) that narrows to the orifice; the vertical wall starts where the
+cone reaches the silo diameter.  A cone does not fit a tensor-product
+block mesh (its cells would shrink with the radius), so silomesh writes
+``system/hopper.geo`` instead of blockMeshDict: gmsh meshes the (r, y)
+half-section in quadrilaterals with the preset's cell sizes (dx_o over
+the orifice and ``refinementMargin`` around it, growing linearly to
+``bulkCellSize`` over the length a geometric growth by
+``expansionRatio`` would take), and extrudeMesh
+(``system/extrudeMeshDict``) rotates it into the same wedge, collapsing
+the axis edges into prisms.  ``mesh_commands`` lists the utilities.
+silomesh adds ``transposeAtWalls zero`` to presetNumerics for these
+meshes (without it the converged scheme diverges at the cone wall).
+Their flow rates are not yet resolution-independent except at 30
+degrees (docs/numerics.md "The conical hopper"); silomesh says so when
+it writes one.
+
 Resolution: a ``preset`` name, an explicit uniform ``cellsAcross N``, or
 an explicit graded mesh (exactly one of the three):
 
@@ -79,6 +97,9 @@ KEYS = {
               "(sets the mesh, the time stepping and the face viscosity)",
     "geometry": "planar (default; a slab of thickness d) or axisymmetric "
                 "(a cylinder on a wedge mesh)",
+    "hopperHalfAngle": "geometry axisymmetric: a conical hopper of this "
+                       "half-angle from the axis (degrees, 5 ... 60) "
+                       "above the orifice",
     "scheme": "viscousLimit or converged: the time stepping of an explicit "
               "mesh (cellsAcross or the graded entries; a preset sets its "
               "own)",
@@ -140,6 +161,8 @@ CONTROLS = ("scheme", "maxCo", "maxDeltaT", "maxViscousNo")
 #: Opening angle of the axisymmetric wedge (degrees)
 WEDGE_ANGLE = 5.0
 GEOMETRIES = ("planar", "axisymmetric")
+#: Allowed hopper half-angles (degrees from the axis)
+HOPPER_ANGLES = (5.0, 60.0)
 #: The time stepping of an explicit mesh, per scheme
 EXPLICIT_CONTROLS = {"viscousLimit": "standard", "converged": "fast"}
 
@@ -155,6 +178,88 @@ FoamFile
 }
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+"""
+
+
+#: The conical hopper's half-section for gmsh (silomesh fills it in)
+HOPPER_GEO = """// siloFoam: written by silofoam.silomesh from system/siloDict; do not edit
+// Conical hopper, half-angle %(angle)g degrees: the (r, y) half-section
+// (x = r), lengths in d.  extrudeMesh rotates its front into the wedge.
+// Surface 1, the lip block: a structured (transfinite) trapezoid from the
+// orifice up to where the cone's radius has doubled, its cells growing
+// with the radius.  Surface 2, the rest: quadrilaterals sized by the
+// field below.
+Point(1) = {0, 0, 0};
+Point(2) = {%(Ro).12g, 0, 0};
+Point(3) = {%(R).12g, %(cone).12g, 0};
+Point(4) = {%(R).12g, %(H).12g, 0};
+Point(5) = {0, %(H).12g, 0};
+Point(6) = {%(rLip).12g, %(hLip).12g, 0};
+Point(7) = {0, %(hLip).12g, 0};
+Line(1) = {1, 2};   // outlet
+Line(2) = {2, 6};   // cone, lip block
+Line(3) = {6, 3};   // cone
+Line(4) = {3, 4};   // side wall
+Line(5) = {4, 5};   // atmosphere
+Line(6) = {5, 7};   // axis
+Line(7) = {7, 1};   // axis, lip block
+Line(8) = {6, 7};   // top of the lip block
+Curve Loop(1) = {1, 2, 8, 7};
+Plane Surface(1) = {1};
+Curve Loop(2) = {-8, 3, 4, 5, 6};
+Plane Surface(2) = {2};
+// the orifice radius in a whole number of cells (its edge on a face)
+Transfinite Curve{1, 8} = %(nO)d;
+Transfinite Curve{2} = %(nLip)d Using Progression %(qLip).12g;
+Transfinite Curve{7} = %(nLip)d Using Progression %(qLipInv).12g;
+Transfinite Surface{1};
+// dx_o within the refinement margin of the orifice, growing linearly
+// to the bulk size
+Field[1] = Distance;
+Field[1].CurvesList = {1};
+Field[2] = Threshold;
+Field[2].InField = 1;
+Field[2].SizeMin = %(lcO).12g;
+Field[2].SizeMax = %(lc).12g;
+Field[2].DistMin = %(dmin).12g;
+Field[2].DistMax = %(dmax).12g;
+Background Field = 2;
+Mesh.MeshSizeExtendFromBoundary = 0;
+Mesh.MeshSizeFromPoints = 0;
+Mesh.MeshSizeFromCurvature = 0;
+Mesh.RecombinationAlgorithm = 1;
+Recombine Surface {1, 2};
+ext[] = Extrude {0, 0, 1} { Surface{1, 2}; Layers{1}; Recombine; };
+// ext[]: surface 1's top, volume, sides (curves 1, 2, 8, 7), then
+// surface 2's top, volume, sides (curves -8, 3, 4, 5, 6)
+Physical Surface("front") = {1, 2};
+Physical Surface("back") = {ext[0], ext[6]};
+Physical Surface("outlet") = {ext[2]};
+Physical Surface("walls") = {ext[3], ext[9], ext[10]};
+Physical Surface("atmosphere") = {ext[11]};
+Physical Surface("axis") = {ext[5], ext[12]};
+Physical Volume("section") = {ext[1], ext[7]};
+"""
+
+#: extrudeMesh: the gmsh section's front patch rotated by +-angle/2 about
+#: the y axis (one layer: the wedge symmetric about z = 0, as blockMesh's)
+EXTRUDE_WEDGE = """constructFrom   patch;
+sourceCase      "$FOAM_CASE";
+sourcePatches   (front);
+exposedPatchName back;
+flipNormals     false;
+extrudeModel    wedge;
+nLayers         1;
+expansionRatio  1;
+sectorCoeffs
+{
+    point       (0 0 0);
+    axis        (0 1 0);
+    angle       %g;
+}
+mergeFaces      false;
+// collapse the edges on the axis: the cells there become prisms
+mergeTol        1e-6;
 """
 
 
@@ -186,7 +291,8 @@ class SiloGeometry:
 
     def __init__(self, siloWidth, siloHeight, fillHeight, nOrifices,
                  orificeWidth, cellsAcross=None, separation=None,
-                 source="siloDict", graded=None, geometry="planar"):
+                 source="siloDict", graded=None, geometry="planar",
+                 hopperHalfAngle=None):
         self.source = source
         if geometry not in GEOMETRIES:
             raise GeometryError("%s: entry 'geometry' = %r; allowed: %s"
@@ -202,6 +308,8 @@ class SiloGeometry:
             num["separation"] = separation
         if graded is not None:
             num.update(graded)
+        if hopperHalfAngle is not None:
+            num["hopperHalfAngle"] = hopperHalfAngle
         for k, v in num.items():
             if isinstance(v, bool) or not isinstance(v, (int, float)) \
                     or not math.isfinite(v):
@@ -232,6 +340,8 @@ class SiloGeometry:
         self.w, self.n = float(orificeWidth), nOrifices
         self.L = None
         self.graded = dict(graded) if graded is not None else None
+        self.hopper = None
+        conical = hopperHalfAngle is not None     # meshed by gmsh
         if self.axisymmetric:
             self._axis_openings(separation, cellsAcross, graded)
         else:
@@ -239,13 +349,42 @@ class SiloGeometry:
         if graded is None:
             self._uniform(cellsAcross)
         else:
-            self._graded(**graded)
+            self._graded(check_fit=not conical, **graded)
         self.N = sum(s[2] for s in self.xsegs)      # cells across
         self.ny = sum(s[2] for s in self.ysegs)     # cells up
         faces = self.y_faces()
         nFill = min(range(1, len(faces)),
                     key=lambda j: abs(faces[j] - fillHeight))
         self.fill = faces[nFill]
+        if conical:
+            self._hopper(hopperHalfAngle, fillHeight)
+
+    def _hopper(self, angle, fillHeight):
+        """The cone from the orifice edge (r = D/2, y = 0) to the side
+        wall (r = D_s/2, y = coneHeight); gmsh meshes it, so the fill
+        height is not rounded."""
+        source = self.source
+        if not self.axisymmetric:
+            raise GeometryError(
+                "%s: entry 'hopperHalfAngle' needs 'geometry axisymmetric' "
+                "(a conical hopper; the planar hopper is the gmsh tutorial "
+                "tutorials/silo/hopper)" % source)
+        lo, hi = HOPPER_ANGLES
+        if not lo <= angle <= hi:
+            raise GeometryError(
+                "%s: entry 'hopperHalfAngle' = %g; allowed: [%g, %g] degrees "
+                "from the axis (above 60 the lip block is one flat layer "
+                "and checkMesh finds a skewed face; 90 is the flat-bottomed "
+                "cylinder: leave the entry out)" % (source, angle, lo, hi))
+        cone = (self.W - self.w / 2) / math.tan(math.radians(angle))
+        if cone + self.dx > self.H:
+            raise GeometryError(
+                "%s: entry 'hopperHalfAngle' = %g: the cone is %g d high, "
+                "more than siloHeight %g d less one bulk cell; raise "
+                "siloHeight or hopperHalfAngle" % (source, angle, cone,
+                                                   self.H))
+        self.hopper = dict(angle=float(angle), coneHeight=cone)
+        self.fill = float(fillHeight)
 
     def _planar_openings(self, separation):
         source = self.source
@@ -344,12 +483,15 @@ class SiloGeometry:
                                     "column of %g cells"), 1.0)
                       for a, b in zip(xs[:-1], xs[1:])]
         self.ysegs = [(0.0, self.H, ny, 1.0)]
+        self.margin = self.growth = 0.0
 
     def _graded(self, orificeCells, bulkCellSize, refinementMargin,
-                expansionRatio):
+                expansionRatio, check_fit=True):
         """Tensor-product grading: uniform dx_o over the openings plus the
         margin (in x) and up to the margin (in y), geometric growth by
-        at most expansionRatio, then uniform cells of about bulkCellSize."""
+        at most expansionRatio, then uniform cells of about bulkCellSize.
+        check_fit False (gmsh meshes the hopper from the sizes alone):
+        the blocks need not fit."""
         source = self.source
         if not isinstance(orificeCells, int) or orificeCells < 2:
             raise GeometryError(
@@ -383,9 +525,10 @@ class SiloGeometry:
         if self.axisymmetric:
             lo = 0.0            # the fine region starts at the axis
         ng, r, lg = _graded_run(dxo, self.dx, expansionRatio)
+        self.margin, self.growth = margin, lg
         room = min(self.W - hi, self.H - margin,
                    self.W if self.axisymmetric else lo)
-        if room < lg + 0.5 * self.dx:
+        if check_fit and room < lg + 0.5 * self.dx:
             raise GeometryError(
                 "%s: the graded region does not fit: refinementMargin %g d "
                 "plus %d growing cells (%g d) from dx_o = %g d to "
@@ -542,6 +685,44 @@ class SiloGeometry:
         out.append("mergePatchPairs ();\n")
         return "".join(out)
 
+    def hopper_geo(self):
+        """gmsh input of the conical hopper's (r, y) half-section, one
+        cell thick in z (extrudeMesh turns its front into the wedge)."""
+        h = self.hopper
+        Ro = self.w / 2
+        # the lip block ends where the cone radius is 2 Ro; its layers
+        # grow by q with the cell width (square cells: q = 1 + dx_o/hLip)
+        hLip = Ro / math.tan(math.radians(h["angle"]))
+        nLip = max(1, int(round(math.log(2) /
+                                math.log(1 + self.dxOrifice / hLip))))
+        q = 2 ** (1.0 / nLip)
+        return HOPPER_GEO % dict(
+            angle=h["angle"], R=self.W, H=self.H, Ro=Ro,
+            cone=h["coneHeight"], lcO=self.dxOrifice, lc=self.dx,
+            nO=int(round(Ro / self.dxOrifice)) + 1,
+            rLip=2 * Ro, hLip=hLip, nLip=nLip + 1, qLip=q, qLipInv=1 / q,
+            dmin=self.margin, dmax=self.margin + max(self.growth, 1e-6))
+
+    def extrude_mesh_dict(self):
+        return HEADER % "extrudeMeshDict" + EXTRUDE_WEDGE % WEDGE_ANGLE
+
+    def mesh_files(self):
+        """(name, text) of the mesh dictionaries under system/."""
+        if self.hopper is None:
+            return [("blockMeshDict", self.block_mesh_dict())]
+        return [("hopper.geo", self.hopper_geo()),
+                ("extrudeMeshDict", self.extrude_mesh_dict())]
+
+    def mesh_commands(self):
+        """The utilities that mesh the case, run in the case folder."""
+        if self.hopper is None:
+            return ["blockMesh"]
+        return ["gmsh -3 system/hopper.geo -format msh2 -o hopper.msh",
+                "gmshToFoam hopper.msh",
+                "extrudeMesh",
+                "/usr/bin/python3 -m silofoam.patchtypes . front=wedge "
+                "back=wedge walls=wall axis=empty"]
+
     def set_fields_dict(self):
         return (HEADER % "setFieldsDict" +
                 "defaultFieldValues\n(\n    volScalarFieldValue alpha.grains 0\n);"
@@ -553,6 +734,16 @@ class SiloGeometry:
                 % (-self.W - 1, self.W + 1, self.fill, self.W + 2))
 
     def summary(self):
+        if self.hopper is not None:
+            return ("conical hopper, half-angle %g degrees (cone %g d high) "
+                    "under a cylinder D_s = %g d x %g d, %g-degree wedge, "
+                    "gmsh cells of %g d at the orifice, %g d in the bulk, "
+                    "fill %g d, orifice D = %g d (%d cells across its "
+                    "radius)" % (self.hopper["angle"],
+                                 self.hopper["coneHeight"], 2 * self.W,
+                                 self.H, WEDGE_ANGLE, self.dxOrifice, self.dx,
+                                 self.fill, self.w,
+                                 int(round(self.w / 2 / self.dxOrifice))))
         if self.axisymmetric:
             res = ("%d cells (dx = %g d)" % (self.n_cells(), self.dx)
                    if self.graded is None else
@@ -618,7 +809,7 @@ def read_silo_dict(case):
                             % (path, unknown[0], ", ".join(sorted(KEYS))))
     for k in KEYS:
         if k not in d and k not in ("separation", "preset", "cellsAcross",
-                                    "scheme", "geometry") \
+                                    "scheme", "geometry", "hopperHalfAngle") \
                 and k not in GRADED_KEYS:
             raise GeometryError("%s: missing entry '%s' (%s)"
                                 % (path, k, KEYS[k]))
@@ -713,21 +904,31 @@ def preset_solution(controls):
             + _entries(SCHEMES[controls["scheme"]]["solution"]))
 
 
-def preset_numerics(controls):
+#: What the conical hopper's meshes add to the preset's numerics: the
+#: exact (zero) transpose traction on its walls; with the extrapolated
+#: cell gradient the converged scheme diverges at the cone wall
+#: (docs/numerics.md "The conical hopper")
+HOPPER_NUMERICS = [("transposeAtWalls", "zero")]
+
+
+def preset_numerics(controls, hopper=False):
     """Text of system/presetNumerics (included by granularProperties)."""
     return (HEADER % "presetNumerics"
             + "// preset %s, scheme %s\n" % (controls["preset"],
                                              controls["scheme"])
-            + _entries(SCHEMES[controls["scheme"]]["numerics"]))
+            + _entries(SCHEMES[controls["scheme"]]["numerics"])
+            + ("// the conical hopper's walls\n" + _entries(HOPPER_NUMERICS)
+               if hopper else ""))
 
 
 def write_case_dicts(case):
     geo = read_silo_dict(case)
-    for name, text in (("presetControls", preset_controls(geo.controls)),
-                       ("presetSolution", preset_solution(geo.controls)),
-                       ("presetNumerics", preset_numerics(geo.controls)),
-                       ("blockMeshDict", geo.block_mesh_dict()),
-                       ("setFieldsDict", geo.set_fields_dict())):
+    files = [("presetControls", preset_controls(geo.controls)),
+             ("presetSolution", preset_solution(geo.controls)),
+             ("presetNumerics", preset_numerics(geo.controls,
+                                                hopper=geo.hopper is not None)),
+             ("setFieldsDict", geo.set_fields_dict())] + geo.mesh_files()
+    for name, text in files:
         with open(os.path.join(case, "system", name), "w") as f:
             f.write(text)
     return geo
@@ -745,6 +946,12 @@ def main(argv=None):
         return 1
     print("silomesh: preset %s; %s"
           % (geo.controls["preset"], geo.summary()))
+    print("silomesh: mesh it with: %s" % "; ".join(geo.mesh_commands()))
+    if geo.hopper is not None:
+        print("silomesh: WARNING: conical hopper flow rates are not yet "
+              "resolution-independent: fast and accurate agree within "
+              "0.3 % at 30 degrees, not at 15, 45 or 60 (docs/numerics.md "
+              "\"The conical hopper\"); check a resolution pair")
     return 0
 
 

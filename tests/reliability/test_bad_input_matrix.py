@@ -143,6 +143,8 @@ GRANULAR_CASES = [
      [GP, "viscousTranspose", "explicit", "etaDifference"]),
     ("bad_faceViscosity", {"faceViscosity": "harmonical"},
      [GP, "faceViscosity", "harmonical", "linear", "harmonic"]),
+    ("bad_transposeAtWalls", {"transposeAtWalls": "none"},
+     [GP, "transposeAtWalls", "none", "cellGradient", "zero"]),
     ("negative_transposeStabilisation", {"transposeStabilisation": -1},
      [GP, "transposeStabilisation", "-1", "[0, 10]"]),
     ("transposeStabilisation_without_etaDifference",

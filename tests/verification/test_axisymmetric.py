@@ -22,6 +22,11 @@
    the grain mass balance closed to 1e-6.
 5. Restart (exact) and 2 ranks (Q_hat within 0.5 %) on the wedge,
    t = 0 ... 1.
+6. The conical hopper (silomesh hopperHalfAngle; gmsh and extrudeMesh):
+   checkMesh passes, the volume is the cone's plus the cylinder's, the
+   orifice radius lies on a face; bad angles are refused; with
+   transposeAtWalls zero it runs (Q_hat of the start-up within 1 % of
+   its reference), with cellGradient the guard stops it at the cone wall.
 """
 
 import math
@@ -236,3 +241,151 @@ def test_wedge_restart_and_parallel():
     assert worst <= 1e-12
     assert diff <= 0.005
     assert qp["mass_balance_rel_error"] < 1e-6
+
+
+# --- the conical hopper (silomesh hopperHalfAngle: gmsh + extrudeMesh) -----
+
+def hopper_case(case, angle, extra=""):
+    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "cylinder"), case)
+    path = os.path.join(case, "system", "siloDict")
+    with open(path) as f:
+        text = f.read()
+    for key, value in (("siloWidth", 60), ("siloHeight", 200),
+                       ("fillHeight", 180)):
+        text = re.sub(r"(?m)^%s\s+[^;]+;" % key, "%s %s;" % (key, value),
+                      text)
+    with open(path, "w") as f:
+        f.write(text + "hopperHalfAngle %s;\n%s" % (angle, extra))
+
+
+@pytest.mark.parametrize("angle", [15, 60])
+def test_conical_hopper_mesh(case_dir, angle):
+    """checkMesh passes on the wedge, the axis has no faces left, the
+    orifice radius is 4 faces (fast: 8 cells across D), every cell has a
+    positive volume, and the wedge's volume times pi/sin(angle/2) is the
+    cone plus the cylinder above it (to the cos(angle/2) of the chord)."""
+    case = os.path.join(case_dir, "hopper")
+    hopper_case(case, angle)
+    _, out = run("/usr/bin/python3 -m silofoam.silomesh .", case,
+                 log="log.silomesh")
+    assert "WARNING" in out and "resolution" in out
+    geo = silomesh.read_silo_dict(case)
+    assert not os.path.exists(os.path.join(case, "system", "blockMeshDict"))
+    for i, cmd in enumerate(geo.mesh_commands()):
+        run(cmd, case, log="log.mesh%d" % i)
+    _, out = run("checkMesh", case, log="log.checkMesh")
+    assert "Mesh OK." in out
+    boundary = open(os.path.join(case, "constant", "polyMesh",
+                                 "boundary")).read()
+
+    def patch(name):
+        return re.search(r"\n\s*%s\s*\{([^}]*)\}" % name, boundary).group(1)
+    assert re.search(r"type\s+empty;", patch("axis"))
+    assert re.search(r"nFaces\s+0;", patch("axis"))
+    for name in ("front", "back"):
+        assert re.search(r"type\s+wedge;", patch(name))
+    assert re.search(r"type\s+wall;", patch("walls"))
+    assert re.search(r"nFaces\s+4;", patch("outlet"))
+    vol = re.search(r"Min volume = (\S+)\. Max volume = (\S+)\.\s+Total "
+                    r"volume = (\S+)\.", out)
+    assert float(vol.group(1)) > 0
+    _, factor = silomesh.geometry_factor(case)
+    R, Ro, H = 30.0, 9.375 / 2, 200.0
+    cone = (R - Ro) / math.tan(math.radians(angle))
+    assert geo.hopper["coneHeight"] == pytest.approx(cone)
+    full = (math.pi * cone * (R * R + R * Ro + Ro * Ro) / 3
+            + math.pi * R * R * (H - cone))
+    half = math.radians(silomesh.WEDGE_ANGLE / 2)
+    assert float(vol.group(3)) * factor == pytest.approx(
+        full * math.cos(half), rel=1e-6)
+
+
+@pytest.mark.parametrize("edits, texts", [
+    (("hopperHalfAngle", "70"), ["hopperHalfAngle", "= 70", "[5, 60]"]),
+    (("hopperHalfAngle", "5"), ["hopperHalfAngle", "cone is", "siloHeight"]),
+    (("geometry", "planar"), ["hopperHalfAngle", "geometry axisymmetric"]),
+])
+def test_conical_hopper_refusals(case_dir, edits, texts):
+    case = os.path.join(case_dir, "hopper")
+    hopper_case(case, 30)
+    path = os.path.join(case, "system", "siloDict")
+    with open(path) as f:
+        text = f.read()
+    key, value = edits
+    text = re.sub(r"(?m)^%s\s+[^;]+;" % key, "%s %s;" % (key, value), text)
+    if key == "geometry":
+        text = re.sub(r"(?m)^orificeWidth\s+[^;]+;", "orificeWidth 9.375;",
+                      text)
+    with open(path, "w") as f:
+        f.write(text)
+    with pytest.raises(silomesh.GeometryError) as err:
+        silomesh.read_silo_dict(case)
+    for t in texts:
+        assert t in str(err.value), (t, str(err.value))
+
+
+#: Q_hat of the 30-degree hopper, fast preset, t = 0.5 ... 1.5 from rest
+#: (the start-up; measured here 2026-12-15 with this solver; the steady
+#: t = 8 ... 16 value is 119.98)
+HOPPER_START_Q = 80.97
+
+
+@pytest.mark.parametrize("traction", ["zero", "cellGradient"])
+def test_conical_hopper_wall_traction(case_dir, traction):
+    """The 30-degree hopper at the fast preset, t = 0 ... 1.5: with the
+    exact (zero) transpose traction on its walls, which silomesh writes
+    for hopper meshes, it runs with alpha in [0, 1] to 1e-5 (measured
+    3e-6, MULES) and the grain
+    mass balance closed to 1e-6 and Q_hat within 1 % of the reference
+    measured with this solver; with the extrapolated cell gradient
+    (transposeAtWalls cellGradient) the guard stops it at a cell next to
+    the cone wall (measured at t = 0.84)."""
+    from silofoam import flowrate
+    case = os.path.join(case_dir, "hopper")
+    hopper_case(case, 30)
+    run("/usr/bin/python3 -m silofoam.silomesh .", case, log="log.silomesh")
+    numerics = os.path.join(case, "system", "presetNumerics")
+    with open(numerics) as f:
+        text = f.read()
+    assert re.search(r"(?m)^transposeAtWalls\s+zero;", text)
+    if traction != "zero":
+        with open(numerics, "w") as f:
+            f.write(text.replace("transposeAtWalls zero;",
+                                 "transposeAtWalls %s;" % traction))
+    geo = silomesh.read_silo_dict(case)
+    for i, cmd in enumerate(geo.mesh_commands()):
+        run(cmd, case, log="log.mesh%d" % i)
+    control = os.path.join(case, "system", "controlDict")
+    with open(control) as f:
+        text = f.read()
+    for key, value in (("endTime", "1.5"), ("writeInterval", "0.5"),
+                       ("writeFormat", "ascii")):
+        text = re.sub(r"(?m)^%s\s+[^;]+;" % key, "%s %s;" % (key, value),
+                      text)
+    with open(control, "w") as f:
+        f.write(text)
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    run("setFields", case, log="log.setFields")
+    if traction == "zero":
+        run("granularInterFoam", case, log="log.granularInterFoam")
+        alpha = read_internal_scalar(os.path.join(case, "1.5",
+                                                  "alpha.grains"))
+        res, _ = flowrate.analyse(case, ["outlet"], t_skip=0.5)
+        print("hopper 30 degrees, t = 0.5 ... 1.5: Q_hat %.2f, mass balance "
+              "%.1e" % (res["Q_hat"], res["mass_balance_rel_error"]))
+        assert alpha.min() >= -1e-5 and alpha.max() <= 1 + 1e-5
+        assert res["Q_hat"] == pytest.approx(HOPPER_START_Q, rel=0.01)
+        assert res["mass_balance_rel_error"] < 1e-6
+        return
+    code, out = run("granularInterFoam", case, log="log.granularInterFoam",
+                    check=False)
+    assert code != 0
+    m = re.search(r"Numerical trouble at time (\S+).*?cell \d+ at \((\S+) "
+                  r"(\S+)", out, re.S)
+    assert m, out[-2000:]
+    t, r, y = (float(v) for v in m.groups())
+    cone_r = 9.375 / 2 + y * math.tan(math.radians(30))
+    print("cellGradient: guard at t = %g, r = %.2f d, y = %.2f d (cone wall "
+          "at r = %.2f d)" % (t, r, y, cone_r))
+    assert t < 1.5
+    assert cone_r - r < 2.0         # the first cells off the cone wall

@@ -14,6 +14,7 @@ const Foam::wordList Foam::granularProperties::keywords
     "viscousTranspose",
     "transposeStabilisation",
     "faceViscosity",
+    "transposeAtWalls",
     "wallFriction",
     "dilatancy"
 });
@@ -31,6 +32,13 @@ Foam::granularProperties::faceInterpolationNames
 ({
     { faceInterpolation::linear, "linear" },
     { faceInterpolation::harmonic, "harmonic" },
+});
+
+const Foam::Enum<Foam::granularProperties::wallTraction>
+Foam::granularProperties::wallTractionNames
+({
+    { wallTraction::cellGradient, "cellGradient" },
+    { wallTraction::zero, "zero" },
 });
 
 
@@ -77,6 +85,7 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
     viscousTranspose_(transposeForm::etaDifference),
     transposeStabilisation_(0),
     faceViscosity_(faceInterpolation::linear),
+    transposeAtWalls_(wallTraction::cellGradient),
     bodyForce_(false),
     bodyForceDirection_(Zero)
 {
@@ -101,6 +110,8 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
                      viscousTranspose_);
     readOptionalEnum(*this, "faceViscosity", faceInterpolationNames,
                      faceViscosity_);
+    readOptionalEnum(*this, "transposeAtWalls", wallTractionNames,
+                     transposeAtWalls_);
     if (found("transposeStabilisation"))
     {
         transposeStabilisation_ = granularEntryChecks::readScalar
@@ -130,7 +141,9 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
         << transposeFormNames[viscousTranspose_] << nl
         << "    transposeStabilisation " << transposeStabilisation_ << nl
         << "    faceViscosity "
-        << faceInterpolationNames[faceViscosity_] << nl;
+        << faceInterpolationNames[faceViscosity_] << nl
+        << "    transposeAtWalls "
+        << wallTractionNames[transposeAtWalls_] << nl;
 }
 
 

@@ -29,6 +29,10 @@ Usage
         // and the transpose term: linear (default) or harmonic; see
         // faceViscosity.H
         faceViscosity      linear;
+        // Optional: the transpose traction on walls with one velocity
+        // (noSlip): cellGradient (default; the cell gradient extrapolated
+        // to the wall) or zero (its exact value); see viscousTransposeTerm.H
+        transposeAtWalls   cellGradient;
 
         // Optional: front/back wall friction (wallFrictionModel.H); none
         // if absent
@@ -88,6 +92,12 @@ public:
     //- Names of the interpolations
     static const Enum<faceInterpolation> faceInterpolationNames;
 
+    //- Transpose traction on walls with one velocity
+    enum class wallTraction { cellGradient, zero };
+
+    //- Names of the wall tractions
+    static const Enum<wallTraction> wallTractionNames;
+
 private:
 
     // Private Data
@@ -100,6 +110,9 @@ private:
 
         //- Interpolation of eta to the faces
         faceInterpolation faceViscosity_;
+
+        //- Transpose traction on walls with one velocity
+        wallTraction transposeAtWalls_;
 
         //- Body-force direction given
         bool bodyForce_;
@@ -136,6 +149,9 @@ public:
 
         //- Interpolation of eta to the faces
         faceInterpolation faceViscosity() const { return faceViscosity_; }
+
+        //- Transpose traction on walls with one velocity
+        wallTraction transposeAtWalls() const { return transposeAtWalls_; }
 
         //- Both-sides diffusion coefficient c (0: off)
         scalar transposeStabilisation() const

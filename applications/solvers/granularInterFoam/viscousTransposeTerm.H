@@ -30,6 +30,16 @@ Description
 
     fvSchemes needs div(etaGradUT) only for the interFoam form.
 
+    transposeAtWalls (etaDifference)
+        On a wall with one velocity (noSlip) the traction of the transpose
+        stress, Sf.(grad U)^T = grad(U.Sf), is exactly zero: U has no
+        tangential derivative there and dU_n/dn = 0 by continuity.
+        cellGradient (default) evaluates it with the cell gradient
+        extrapolated to the wall, which keeps the cell's tangential
+        derivatives: on walls along the mesh lines they are small, on a
+        wall oblique to them (the conical hopper) the term feeds back
+        into U and the converged scheme diverges.  zero drops it.
+
     transposeStabilisation c > 0 (converged steps)
         The explicit term, lagged by one outer iteration, is as large as
         the implicit div(eta grad U) where eta jumps from etaMax to the
@@ -61,6 +71,16 @@ Description
 namespace Foam
 {
 
+//- Whether a patch field has one value on all its faces (of this rank)
+inline bool uniformValue(const fvPatchVectorField& Up)
+{
+    forAll(Up, facei)
+    {
+        if (mag(Up[facei] - Up[0]) > SMALL) return false;
+    }
+    return true;
+}
+
 inline tmp<volVectorField> viscousTransposeTerm
 (
     const granularProperties& props,
@@ -71,6 +91,7 @@ inline tmp<volVectorField> viscousTransposeTerm
 )
 {
     typedef granularProperties::transposeForm form;
+    typedef granularProperties::wallTraction wallTraction;
 
     if (props.viscousTranspose() == form::none)
     {
@@ -143,6 +164,23 @@ inline tmp<volVectorField> viscousTransposeTerm
         const fvPatchTensorField& Gp = gradU.boundaryField()[patchi];
         const fvsPatchScalarField& muFp = muEffFace.boundaryField()[patchi];
         const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
+
+        const fvPatchVectorField& Up = U.boundaryField()[patchi];
+        if
+        (
+            props.transposeAtWalls() == wallTraction::zero
+         && !Gp.coupled() && Up.fixesValue() && uniformValue(Up)
+        )
+        {
+            // transposeAtWalls zero, on a wall with one velocity (noSlip):
+            // the traction Sf.(grad U)^T = grad(U.Sf) is zero there (no
+            // tangential derivative; dU_n/dn = 0 by continuity)
+            forAll(fc, facei)
+            {
+                if (ap[facei] < alphaBulk) interfaceCell[fc[facei]] = true;
+            }
+            continue;
+        }
 
         tensorField Gb(Gp);
         const scalarField& mub = muFp;
