@@ -15,6 +15,12 @@ solver computes.  PNGs written into CASE:
   (the creeping plug of the capped bulk);
 * ``snapshot_fluidity.png``: log10(g/g_loc), nonlocalFluidity only.
 
+On a conical hopper (siloDict hopperHalfAngle) it also classifies the
+flow from the speed next to the cone wall (cone_wall_flow): **mass flow**
+when at least MASS_FLOW_FRACTION of the grain cells on the cone wall move
+at no less than WALL_RATIO times the centreline speed at their height,
+**funnel flow** otherwise.
+
 Grain cells are those with alpha >= 0.5.  A structured mesh (uniform or
 graded blockMesh silo) is drawn cell by cell; any other mesh (the gmsh
 hopper) is drawn on a triangulation of its cell centres.  The tool also
@@ -33,10 +39,42 @@ from .casecopy import CaseCopyError, latest_time, one_step, time_dirs
 from .flowrate import case_units
 from .foamfield import read_internal_scalar, read_internal_vector
 
-__all__ = ["main", "stagnant_fraction", "write_foam_file"]
+__all__ = ["main", "stagnant_fraction", "write_foam_file", "cone_wall_flow"]
 
 #: default threshold of the stagnant zones, in sqrt(g d)
 STAGNANT_SPEED = 0.01
+#: the mass-flow criterion of cone_wall_flow: the wall cell's speed over
+#: the centreline speed at its height, and the share of the cone wall's
+#: grain cells that must reach it
+WALL_RATIO = 0.1
+MASS_FLOW_FRACTION = 0.9
+
+
+def cone_wall_flow(C, speed, alpha, wall_cells, cone_height):
+    """Mass or funnel flow of a conical hopper: for each grain cell next to
+    the wall below the top of the cone, its speed over the speed of the
+    cell nearest the axis at the same height (within one cell, 1 d).
+    Returns dict(ratio_median, ratio_min, y_min (where the ratio is
+    least), fraction (of those cells at >= WALL_RATIO), kind)."""
+    r = np.hypot(C[:, 0], C[:, 2])
+    rows = []
+    for cell in np.unique(wall_cells):
+        y = C[cell, 1]
+        if y > cone_height or alpha[cell] < 0.5:
+            continue
+        level = np.flatnonzero(np.abs(C[:, 1] - y) < 1.0)
+        axis = level[np.argmin(r[level])]
+        if speed[axis] > 0:
+            rows.append((y, speed[cell] / speed[axis]))
+    if not rows:
+        raise ValueError("no grain cells on the cone wall")
+    y, ratio = np.array(rows).T
+    fraction = float(np.mean(ratio >= WALL_RATIO))
+    return dict(ratio_median=float(np.median(ratio)),
+                ratio_min=float(ratio.min()), y_min=float(y[ratio.argmin()]),
+                fraction=fraction,
+                kind="mass flow" if fraction >= MASS_FLOW_FRACTION
+                else "funnel flow")
 
 
 def write_foam_file(case):
@@ -245,9 +283,31 @@ def main(argv=None):
     print("largest |U|/sqrt(g d) %.3g, median I in the grains %.3g"
           % (speed[grain].max() if grain.any() else float("nan"),
              float(np.median(I[grain])) if grain.any() else float("nan")))
+    _print_cone_wall_flow(case, work, C, speed, alpha)
     for p in written + [foam]:
         print("wrote %s" % p)
     return 0
+
+
+def _print_cone_wall_flow(case, work, C, speed, alpha):
+    """The mass/funnel-flow line of a conical hopper (nothing otherwise)."""
+    from .foamfield import read_owner, read_patches
+    from .silomesh import GeometryError, read_silo_dict
+    try:
+        geo = read_silo_dict(case)
+    except GeometryError:
+        return
+    if geo.hopper is None:
+        return
+    start, n = read_patches(work)["walls"]
+    res = cone_wall_flow(C, speed, alpha, read_owner(work)[start:start + n],
+                         geo.hopper["coneHeight"])
+    print("cone wall (half-angle %g): %.0f %% of its grain cells move at "
+          ">= %g of the centreline speed (median ratio %.3g, least %.3g at "
+          "y = %.1f d): %s (criterion: >= %.0f %%)"
+          % (geo.hopper["angle"], 100 * res["fraction"], WALL_RATIO,
+             res["ratio_median"], res["ratio_min"], res["y_min"],
+             res["kind"], 100 * MASS_FLOW_FRACTION))
 
 
 if __name__ == "__main__":

@@ -9,7 +9,9 @@
   an opening's centre and width from its face centres, exactly;
 - foamfield: the compact 'N{value}' list, a patch's 'value' entry, and a
   patch without one (zeroGradient) read from the cells beside it;
-- the stagnant fraction of the grain volume (siloSnapshot).
+- the stagnant fraction of the grain volume (siloSnapshot);
+- the mass/funnel-flow classification of a conical hopper from the speed
+  next to its cone wall (siloSnapshot), on made columns of cells.
 """
 
 import numpy as np
@@ -108,3 +110,29 @@ def test_stagnant_fraction():
     V = np.array([1.0, 2.0, 1.0, 1.0, 5.0])
     assert snapshot.stagnant_fraction(speed, alpha, V, 0.01) == \
         pytest.approx(3.0 / 5.0)
+
+
+@pytest.mark.parametrize("wall_share, fraction, kind", [
+    (1.0, 1.0, "mass flow"),          # plug flow: the wall moves as the axis
+    (0.05, 0.0, "funnel flow"),       # a stagnant band along the wall
+    (None, 0.5, "funnel flow"),       # moving below y = 5 only
+])
+def test_cone_wall_flow(wall_share, fraction, kind):
+    """Mass or funnel flow from the speed next to the cone wall: cells on
+    the axis (r = 0.5) and on the wall (r = 5) at y = 0.5 ... 9.5, the
+    cone 10 d high; a wall cell above the cone is not counted."""
+    y = np.arange(0.5, 10.5, 1.0)
+    C = np.array([(0.5, h, 0.0) for h in y] + [(5.0, h, 0.0) for h in y]
+                 + [(5.0, 11.0, 0.0)])
+    axis = np.ones(len(y))
+    if wall_share is None:
+        wall = np.where(y < 5, 0.5, 0.01)
+    else:
+        wall = wall_share * axis
+    speed = np.concatenate([axis, wall, [0.0]])
+    alpha = np.ones(len(C))
+    wall_cells = np.arange(len(y), len(C))
+    res = snapshot.cone_wall_flow(C, speed, alpha, wall_cells, 10.0)
+    assert res["fraction"] == pytest.approx(fraction)
+    assert res["kind"] == kind
+    assert res["ratio_min"] == pytest.approx(min(wall))
