@@ -68,7 +68,8 @@ entry picks viscousLimit (default: the standard preset's controls) or
 converged (the fast preset's).  Measured Q-hat and wall time of each
 preset: tutorials/silo/README.md.
 
-Run as ``python3 -m silofoam.silomesh CASE`` (the tutorials' Allrun does).
+Run as ``python3 -m silofoam.silomesh CASE`` (the tutorials' Allrun does);
+``--mesh`` also runs the mesh utilities (the sweeps use it).
 """
 
 import math
@@ -934,10 +935,33 @@ def write_case_dicts(case):
     return geo
 
 
+def run_mesh_commands(case, geo):
+    """Run geo's mesh utilities in the case, each logged to
+    log.<utility>; the first that fails stops (returns its exit code)."""
+    import subprocess
+    for cmd in geo.mesh_commands():
+        name = cmd.split()[0] if not cmd.startswith("/usr/bin/python3") \
+            else cmd.split()[2].split(".")[-1]
+        with open(os.path.join(case, "log." + name), "w") as log:
+            rc = subprocess.call(cmd, shell=True, cwd=case, stdout=log,
+                                 stderr=subprocess.STDOUT)
+        if rc:
+            print("silomesh: ERROR: %s failed (exit %d); see %s"
+                  % (cmd, rc, os.path.join(case, "log." + name)),
+                  file=sys.stderr)
+            return rc
+    return 0
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
+    mesh = "--mesh" in argv
+    argv = [a for a in argv if a != "--mesh"]
     if len(argv) != 1:
-        print("usage: python3 -m silofoam.silomesh CASE", file=sys.stderr)
+        print("usage: python3 -m silofoam.silomesh CASE [--mesh]\n"
+              "  --mesh: also run the mesh utilities (blockMesh, or gmsh, "
+              "gmshToFoam, extrudeMesh and patchtypes for a hopper)",
+              file=sys.stderr)
         return 2
     try:
         geo = write_case_dicts(argv[0])
@@ -952,6 +976,8 @@ def main(argv=None):
               "resolution-independent: fast and accurate agree within "
               "0.3 % at 30 degrees, not at 15, 45 or 60 (docs/numerics.md "
               "\"The conical hopper\"); check a resolution pair")
+    if mesh:
+        return run_mesh_commands(argv[0], geo)
     return 0
 
 

@@ -2,6 +2,7 @@
 
     python3 -m silofoam.sweep beverloo  [--values 4.6875,9.375,...] ...
     python3 -m silofoam.sweep dip       [--values 0,4.6875,...] --friction medium
+    python3 -m silofoam.sweep hopper    [--values 15,30,45,60] --preset fast
 
 Each value becomes a case folder under the sweep directory (default
 run/sweeps/<name>); cases run concurrently, --jobs at a time (default: the
@@ -55,7 +56,13 @@ SWEEPS = {
     # smaller orifice puts the viscous number of its cells above 50)
     "cylinder": ("cylinder", "orificeWidth",
                  [7.03125, 9.375, 11.71875, 14.0625, 18.75]),
+    # the conical hopper's half-angle (degrees); its flow rates are not
+    # yet resolution-independent (docs/numerics.md "The conical hopper")
+    "hopper": ("conicalHopper", "hopperHalfAngle", [15, 30, 45, 60]),
 }
+#: the x axis of the plots of each swept entry
+AXIS_LABEL = {"orificeWidth": "W/d", "separation": "L/d",
+              "hopperHalfAngle": "half-angle (degrees)"}
 #: Beverloo exponent of each Beverloo-type sweep: (W - k)^1.5 for the
 #: planar slab, (D - k)^2.5 for the cylinder
 BEVERLOO_EXPONENT = {"beverloo": 1.5, "cylinder": 2.5}
@@ -188,8 +195,8 @@ def case_script(case, np_, flowing_start=None, end_time=None, skip=None):
     if fixed_skip is not None:
         skip = fixed_skip
     return ("set -e; . %s/etc/bashrc; cd %s; "
-            "/usr/bin/python3 -m silofoam.silomesh . > log.silomesh 2>&1; "
-            "blockMesh > log.blockMesh 2>&1; rm -rf 0; cp -r 0.orig 0; "
+            "/usr/bin/python3 -m silofoam.silomesh . --mesh > log.silomesh "
+            "2>&1; rm -rf 0; cp -r 0.orig 0; "
             "setFields > log.setFields 2>&1; %s; "
             "siloFlowRate . --skip %r > log.siloFlowRate 2>&1"
             % (ROOT, case, run, skip))
@@ -281,7 +288,8 @@ def main(argv=None):
     tutorial, key, values = SWEEPS[a.sweep]
     if a.values:
         values = [float(v) for v in a.values.split(",")]
-    name = a.sweep if a.sweep in BEVERLOO_EXPONENT else "dip_" + a.friction
+    name = (a.sweep if a.sweep in BEVERLOO_EXPONENT or a.sweep == "hopper"
+            else "dip_" + a.friction)
     if a.wall_friction is not None:
         name += "_F%g" % a.wall_friction
     if a.phi_g is not None:
@@ -411,7 +419,7 @@ def plot(top, key, rows, summary):
         ax[1].set_ylabel(r"$\hat Q$")
         ax[1].legend()
         for a_ in ax:
-            a_.set_xlabel("W/d")
+            a_.set_xlabel(AXIS_LABEL[key])
     else:
         fig, ax = plt.subplots(1, 2, figsize=(10, 4))
         ax[0].plot(x, q, "ko-")
@@ -424,9 +432,9 @@ def plot(top, key, rows, summary):
             ax[1].axhline(lim / q0, color="k", ls=":",
                           label="2 x single orifice")
             ax[0].legend()
-        ax[1].set_ylabel(r"$\hat Q/\hat Q(L=0)$")
+        ax[1].set_ylabel(r"$\hat Q/\hat Q$(%s = %g)" % (key, x.min()))
         for a_ in ax:
-            a_.set_xlabel("L/d")
+            a_.set_xlabel(AXIS_LABEL.get(key, key))
     fig.tight_layout()
     fig.savefig(os.path.join(top, "results.png"), dpi=100)
     plt.close(fig)

@@ -39,6 +39,22 @@ def test_cylinder_sweep_sets_up_cases(tmp_path):
     assert silo["orificeWidth"] == 9.375 and silo["preset"] == "fast"
 
 
+def test_hopper_sweep_sets_up_cases(tmp_path):
+    """The half-angle sweep of the conical hopper: each case's siloDict
+    has its angle, and the job meshes with silomesh --mesh (gmsh and
+    extrudeMesh, not blockMesh)."""
+    top = str(tmp_path / "hop")
+    assert sweep.main(["hopper", "--values", "15,45", "--dir", top,
+                       "--preset", "fast", "--emit-slurm"]) == 0
+    for angle in (15, 45):
+        case = os.path.join(top, "hopperHalfAngle_%g" % angle)
+        silo = read(os.path.join(case, "system", "siloDict"))
+        assert silo["hopperHalfAngle"] == angle
+        assert os.path.exists(os.path.join(case, "system", "hopper.geo"))
+    script = open(os.path.join(top, "slurm.sh")).read()
+    assert "silomesh . --mesh" in script and "blockMesh" not in script
+
+
 def test_emit_slurm_sets_up_cases(tmp_path):
     top = str(tmp_path / "bev")
     assert sweep.main(["beverloo", "--values", "4.6875,9.375", "--dir", top,

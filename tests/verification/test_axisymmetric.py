@@ -266,13 +266,13 @@ def test_conical_hopper_mesh(case_dir, angle):
     cone plus the cylinder above it (to the cos(angle/2) of the chord)."""
     case = os.path.join(case_dir, "hopper")
     hopper_case(case, angle)
-    _, out = run("/usr/bin/python3 -m silofoam.silomesh .", case,
+    _, out = run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
                  log="log.silomesh")
     assert "WARNING" in out and "resolution" in out
     geo = silomesh.read_silo_dict(case)
     assert not os.path.exists(os.path.join(case, "system", "blockMeshDict"))
-    for i, cmd in enumerate(geo.mesh_commands()):
-        run(cmd, case, log="log.mesh%d" % i)
+    for name in ("gmsh", "gmshToFoam", "extrudeMesh", "patchtypes"):
+        assert os.path.exists(os.path.join(case, "log." + name)), name
     _, out = run("checkMesh", case, log="log.checkMesh")
     assert "Mesh OK." in out
     boundary = open(os.path.join(case, "constant", "polyMesh",
