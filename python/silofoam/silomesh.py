@@ -377,6 +377,11 @@ class SiloGeometry:
                 "from the axis (above 60 the lip block is one flat layer "
                 "and checkMesh finds a skewed face; 90 is the flat-bottomed "
                 "cylinder: leave the entry out)" % (source, angle, lo, hi))
+        if self.w >= self.W:
+            raise GeometryError(
+                "%s: a conical hopper needs siloWidth > 2 orificeWidth (its "
+                "lip block reaches the radius D = %g d; the silo radius is "
+                "%g d)" % (source, self.w, self.W))
         cone = (self.W - self.w / 2) / math.tan(math.radians(angle))
         if cone + self.dx > self.H:
             raise GeometryError(

@@ -304,6 +304,7 @@ def test_conical_hopper_mesh(case_dir, angle):
     (("hopperHalfAngle", "70"), ["hopperHalfAngle", "= 70", "[5, 60]"]),
     (("hopperHalfAngle", "5"), ["hopperHalfAngle", "cone is", "siloHeight"]),
     (("geometry", "planar"), ["hopperHalfAngle", "geometry axisymmetric"]),
+    (("orificeWidth", "30"), ["siloWidth > 2 orificeWidth", "30"]),
 ])
 def test_conical_hopper_refusals(case_dir, edits, texts):
     case = os.path.join(case_dir, "hopper")
@@ -316,6 +317,10 @@ def test_conical_hopper_refusals(case_dir, edits, texts):
     if key == "geometry":
         text = re.sub(r"(?m)^orificeWidth\s+[^;]+;", "orificeWidth 9.375;",
                       text)
+    if key == "orificeWidth":       # 16 cells across: dx_o below the bulk
+        text = re.sub(r"(?m)^preset\s+[^;]+;", "orificeCells 16;\n"
+                      "bulkCellSize 3.125;\nrefinementMargin 9.375;\n"
+                      "expansionRatio 1.15;\nscheme converged;", text)
     with open(path, "w") as f:
         f.write(text)
     with pytest.raises(silomesh.GeometryError) as err:
