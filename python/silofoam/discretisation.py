@@ -45,6 +45,10 @@ MEASURED = {
     (2, "fine"): _row(51.33, Q0_TWO, DQ0_TWO),
     (2, "graded8"): _row(47.49, Q0_TWO, DQ0_TWO),
     (2, "graded16"): _row(53.49, Q0_TWO, DQ0_TWO),
+    # the courant scheme (session 9): dt at the Courant bound; the window's
+    # halves differ by 1 % (courant16) and 8 % (courant32, not steady)
+    (2, "courant16"): _row(58.85, Q0_TWO, DQ0_TWO),
+    (2, "courant32"): _row(61.30, Q0_TWO, DQ0_TWO),
     (1, "fast"): _row(29.83, Q0_ONE, DQ0_ONE),
     (1, "accurate"): _row(31.09, Q0_ONE, DQ0_ONE),
     (1, "coarse"): _row(21.74, Q0_ONE, DQ0_ONE),
@@ -52,6 +56,8 @@ MEASURED = {
     (1, "fine"): _row(26.18, Q0_ONE, DQ0_ONE),
     (1, "graded8"): _row(23.97, Q0_ONE, DQ0_ONE),
     (1, "graded16"): _row(27.37, Q0_ONE, DQ0_ONE),
+    (1, "courant16"): _row(30.31, Q0_ONE, DQ0_ONE),
+    (1, "courant32"): _row(31.36, Q0_ONE, DQ0_ONE),
 }
 
 GEOMETRY = {"siloWidth": 150, "siloHeight": 150, "fillHeight": 140,

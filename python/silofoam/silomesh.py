@@ -64,9 +64,9 @@ A preset fixes the mesh, the time stepping and the face viscosity (its
 ``system/presetSolution`` (included in fvSolution's PIMPLE) and
 ``system/presetNumerics`` (included by constant/granularProperties).
 With ``cellsAcross`` or explicit graded entries the optional ``scheme``
-entry picks viscousLimit (default: the standard preset's controls) or
-converged (the fast preset's).  Measured Q-hat and wall time of each
-preset: tutorials/silo/README.md.
+entry picks viscousLimit (default: the standard preset's controls),
+converged (the fast preset's) or courant (courant16's).  Measured Q-hat
+and wall time of each preset: tutorials/silo/README.md.
 
 Run as ``python3 -m silofoam.silomesh CASE`` (the tutorials' Allrun does);
 ``--mesh`` also runs the mesh utilities (the sweeps use it).
@@ -94,14 +94,16 @@ KEYS = {
     "refinementMargin": "graded mesh: width of the fine region beyond the "
                         "openings and above the floor (d)",
     "expansionRatio": "graded mesh: largest size ratio of neighbour cells",
-    "preset": "fast, accurate, coarse, standard, fine, graded8 or graded16 "
+    "preset": "fast, accurate, coarse, standard, fine, graded8, graded16, "
+              "courant16 or courant32 "
               "(sets the mesh, the time stepping and the face viscosity)",
     "geometry": "planar (default; a slab of thickness d) or axisymmetric "
                 "(a cylinder on a wedge mesh)",
     "hopperHalfAngle": "geometry axisymmetric: a conical hopper of this "
                        "half-angle from the axis (degrees, 5 ... 60) "
                        "above the orifice",
-    "scheme": "viscousLimit or converged: the time stepping of an explicit "
+    "scheme": "viscousLimit, converged or courant: the time stepping of "
+              "an explicit "
               "mesh (cellsAcross or the graded entries; a preset sets its "
               "own)",
 }
@@ -128,7 +130,11 @@ GRADED_PRESET = dict(bulkCellSize=3.125, refinementMargin=9.375,
 #:   bound by maxViscousNo, eta interpolated linearly to the faces;
 #: - converged: SIMPLEC (consistent, 4 outer iterations, 1 corrector), the
 #:   transpose term with both-sides diffusion, the harmonic face viscosity
-#:   between grain cells and dt = maxDeltaT (maxViscousNo off).
+#:   between grain cells and dt = maxDeltaT (maxViscousNo off);
+#: - courant: converged with the exact (zero) transpose traction on the
+#:   walls (transposeAtWalls zero), which removes the instability above a
+#:   viscous number of 50, and dt set by maxCo alone (maxDeltaT 0.1 is a
+#:   cap; docs/numerics.md "Session 9").
 #: Each is written to system/presetSolution (fvSolution PIMPLE) and
 #: system/presetNumerics (granularProperties).
 SCHEMES = {
@@ -142,9 +148,16 @@ SCHEMES = {
                      ("nCorrectors", 1), ("consistent", "yes")],
         "numerics": [("faceViscosity", "harmonic"),
                      ("transposeStabilisation", 1)]},
+    "courant": {
+        "solution": [("momentumPredictor", "yes"), ("nOuterCorrectors", 4),
+                     ("nCorrectors", 1), ("consistent", "yes")],
+        "numerics": [("faceViscosity", "harmonic"),
+                     ("transposeStabilisation", 1),
+                     ("transposeAtWalls", "zero")]},
 }
 _VISCOUS = dict(scheme="viscousLimit", maxCo=0.5, maxDeltaT=0.05)
 _CONVERGED = dict(scheme="converged", maxCo=0.5)
+_COURANT = dict(scheme="courant", maxCo=0.5, maxDeltaT=0.1)
 PRESETS = {
     "fast": dict(_CONVERGED, graded=dict(GRADED_PRESET, orificeCells=8),
                  maxDeltaT=0.0125),
@@ -157,6 +170,8 @@ PRESETS = {
                     maxViscousNo=5),
     "graded16": dict(_VISCOUS, graded=dict(GRADED_PRESET, orificeCells=16),
                      maxViscousNo=5),
+    "courant16": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=16)),
+    "courant32": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=32)),
 }
 CONTROLS = ("scheme", "maxCo", "maxDeltaT", "maxViscousNo")
 #: Opening angle of the axisymmetric wedge (degrees)
@@ -165,7 +180,8 @@ GEOMETRIES = ("planar", "axisymmetric")
 #: Allowed hopper half-angles (degrees from the axis)
 HOPPER_ANGLES = (5.0, 60.0)
 #: The time stepping of an explicit mesh, per scheme
-EXPLICIT_CONTROLS = {"viscousLimit": "standard", "converged": "fast"}
+EXPLICIT_CONTROLS = {"viscousLimit": "standard", "converged": "fast",
+                     "courant": "courant16"}
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
   siloFoam: written by silofoam.silomesh from system/siloDict; do not edit
@@ -923,7 +939,9 @@ def preset_numerics(controls, hopper=False):
             + "// preset %s, scheme %s\n" % (controls["preset"],
                                              controls["scheme"])
             + _entries(SCHEMES[controls["scheme"]]["numerics"])
-            + ("// the conical hopper's walls\n" + _entries(HOPPER_NUMERICS)
+            + ("// the conical hopper's walls\n" + _entries(
+                [kv for kv in HOPPER_NUMERICS
+                 if kv not in SCHEMES[controls["scheme"]]["numerics"]])
                if hopper else ""))
 
 

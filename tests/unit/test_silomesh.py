@@ -201,7 +201,7 @@ def test_blockmesh_of_graded_dict(case_dir, tutorial, nOrifices):
 @pytest.mark.parametrize("lines,text", [
     ("preset fast;\nscheme converged;\n", "entry 'scheme' with 'preset fast'"),
     ("cellsAcross 128;\nscheme piso;\n", "entry 'scheme' = 'piso'; allowed: "
-     "viscousLimit, converged"),
+     "viscousLimit, converged, courant"),
 ])
 def test_bad_scheme_is_refused(case_dir, lines, text):
     test_graded_dict_combinations_are_refused(case_dir, lines, text)
@@ -212,6 +212,8 @@ def test_bad_scheme_is_refused(case_dir, lines, text):
     ("preset standard;\n", "viscousLimit"),
     ("cellsAcross 128;\nscheme converged;\n", "converged"),
     ("cellsAcross 128;\n", "viscousLimit"),
+    ("preset courant16;\n", "courant"),
+    ("cellsAcross 128;\nscheme courant;\n", "courant"),
 ])
 def test_scheme_files(case_dir, lines, scheme):
     """silomesh writes the preset's (or the explicit scheme's) controls,
@@ -226,12 +228,18 @@ def test_scheme_files(case_dir, lines, scheme):
                                         "fvSolution"))["PIMPLE"]
     gp = foamdict.read(os.path.join(case_dir, "constant",
                                     "granularProperties"))
-    if scheme == "converged":
-        assert "maxViscousNo" not in ctrl and ctrl["maxDeltaT"] <= 0.0125
+    if scheme in ("converged", "courant"):
+        assert "maxViscousNo" not in ctrl
+        if scheme == "courant":         # maxCo sets dt; 0.1 is a cap
+            assert ctrl["maxDeltaT"] == 0.1
+        else:
+            assert ctrl["maxDeltaT"] <= 0.0125
         assert pimple["nOuterCorrectors"] == 4 and \
             pimple["consistent"] == "yes" and pimple["nCorrectors"] == 1
         assert gp["faceViscosity"] == "harmonic"
         assert gp["transposeStabilisation"] == 1
+        assert gp.get("transposeAtWalls", "cellGradient") == (
+            "zero" if scheme == "courant" else "cellGradient")
     else:
         assert ctrl["maxViscousNo"] == 5 and ctrl["maxDeltaT"] == 0.05
         assert pimple["nOuterCorrectors"] == 1 and pimple["nCorrectors"] == 3

@@ -8,6 +8,9 @@ outerIterationMonitor.H, docs/numerics.md "Converged steps").
 - Every step logs its outer iterations and final residuals.
 - A step whose outer iterations miss the residualControl criteria is
   reported and the next step is half as long.
+- The courant preset runs the two-orifice silo at a viscous number of
+  130, where the converged presets' cell-gradient wall traction makes the
+  guard stop it.
 """
 
 import os
@@ -76,3 +79,41 @@ def test_unconverged_step_halves_the_next(case_dir):
     assert halved, log[-2000:]
     # each halving follows the controller's step of the same time step
     assert abs(halved[0] - 0.5 * before[1]) <= 1e-12 * before[1]
+
+
+@pytest.mark.parametrize("traction", ["zero", "cellGradient"])
+def test_courant_scheme_beyond_the_viscous_limit(traction):
+    """The courant preset (courant16: the converged scheme with the exact,
+    zero, transpose traction on the walls, dt set by maxCo) on the
+    two-orifice silo, t = 0 ... 1.5, at dt up to 0.025 (maxDeltaT 0.025
+    here, to compare at one dt), a viscous number 1800 dt/dx_o^2 of 130
+    at the orifice cells: it runs, every step converged in its 4 outer
+    iterations logged.  With the extrapolated cell-gradient traction
+    (transposeAtWalls cellGradient, the converged presets' own) the guard
+    stops the same run (measured at t = 0.51, in a floor cell)."""
+    from silocase import edit, silo_case
+    case = silo_case("test_converged_steps", "courant_" + traction,
+                     preset="courant16",
+                     control={"endTime": 1.5, "writeInterval": 1.5})
+    edit(case, "system/presetControls", r"(?m)^maxDeltaT\s+[^;]+;",
+         "maxDeltaT 0.025;")
+    numerics = open(os.path.join(case, "system", "presetNumerics")).read()
+    assert re.search(r"(?m)^transposeAtWalls\s+zero;", numerics)
+    if traction != "zero":
+        edit(case, "system/presetNumerics", r"(?m)^transposeAtWalls\s+zero;",
+             "transposeAtWalls %s;" % traction)
+    code, out = run("granularInterFoam", case, log="log.granularInterFoam",
+                    check=False)
+    steps = [float(t) for t in re.findall(r"(?m)^deltaT = (\S+)", out)]
+    if traction == "zero":
+        assert code == 0, out[-2000:]
+        assert max(steps) == pytest.approx(0.025, rel=0.01)
+        dxo = 9.375 / 16
+        print("courant16: %d steps, dt up to %g (viscous number %.0f)"
+              % (len(steps), max(steps), 1800 * max(steps) / dxo ** 2))
+        assert len(re.findall(r"(?m)^Outer iterations: \d+ of 4", out)) \
+            == len(re.findall(r"(?m)^Time = ", out))
+        return
+    assert code != 0
+    m = re.search(r"Numerical trouble at time (\S+)", out)
+    assert m and float(m.group(1)) < 1.5
