@@ -148,13 +148,11 @@ SCHEMES = {
                      ("nCorrectors", 1), ("consistent", "yes")],
         "numerics": [("faceViscosity", "harmonic"),
                      ("transposeStabilisation", 1)]},
-    "courant": {
-        "solution": [("momentumPredictor", "yes"), ("nOuterCorrectors", 4),
-                     ("nCorrectors", 1), ("consistent", "yes")],
-        "numerics": [("faceViscosity", "harmonic"),
-                     ("transposeStabilisation", 1),
-                     ("transposeAtWalls", "zero")]},
 }
+SCHEMES["courant"] = {
+    "solution": SCHEMES["converged"]["solution"],
+    "numerics": SCHEMES["converged"]["numerics"]
+    + [("transposeAtWalls", "zero")]}
 _VISCOUS = dict(scheme="viscousLimit", maxCo=0.5, maxDeltaT=0.05)
 _CONVERGED = dict(scheme="converged", maxCo=0.5)
 _COURANT = dict(scheme="courant", maxCo=0.5, maxDeltaT=0.1)
@@ -736,14 +734,16 @@ class SiloGeometry:
                 ("extrudeMeshDict", self.extrude_mesh_dict())]
 
     def mesh_commands(self):
-        """The utilities that mesh the case, run in the case folder."""
+        """(log name, command) of the utilities that mesh the case, run in
+        the case folder."""
         if self.hopper is None:
-            return ["blockMesh"]
-        return ["gmsh -3 system/hopper.geo -format msh2 -o hopper.msh",
-                "gmshToFoam hopper.msh",
-                "extrudeMesh",
-                "/usr/bin/python3 -m silofoam.patchtypes . front=wedge "
-                "back=wedge walls=wall axis=empty"]
+            return [("blockMesh", "blockMesh")]
+        return [("gmsh", "gmsh -3 system/hopper.geo -format msh2 "
+                 "-o hopper.msh"),
+                ("gmshToFoam", "gmshToFoam hopper.msh"),
+                ("extrudeMesh", "extrudeMesh"),
+                ("patchtypes", "/usr/bin/python3 -m silofoam.patchtypes . "
+                 "front=wedge back=wedge walls=wall axis=empty")]
 
     def set_fields_dict(self):
         return (HEADER % "setFieldsDict" +
@@ -962,9 +962,7 @@ def run_mesh_commands(case, geo):
     """Run geo's mesh utilities in the case, each logged to
     log.<utility>; the first that fails stops (returns its exit code)."""
     import subprocess
-    for cmd in geo.mesh_commands():
-        name = cmd.split()[0] if not cmd.startswith("/usr/bin/python3") \
-            else cmd.split()[2].split(".")[-1]
+    for name, cmd in geo.mesh_commands():
         with open(os.path.join(case, "log." + name), "w") as log:
             rc = subprocess.call(cmd, shell=True, cwd=case, stdout=log,
                                  stderr=subprocess.STDOUT)
@@ -993,7 +991,8 @@ def main(argv=None):
         return 1
     print("silomesh: preset %s; %s"
           % (geo.controls["preset"], geo.summary()))
-    print("silomesh: mesh it with: %s" % "; ".join(geo.mesh_commands()))
+    print("silomesh: mesh it with: %s"
+          % "; ".join(cmd for _, cmd in geo.mesh_commands()))
     if geo.hopper is not None:
         print("silomesh: WARNING: conical hopper flow rates are not yet "
               "resolution-independent: fast and accurate agree within "

@@ -348,7 +348,8 @@ def test_conical_hopper_wall_traction(case_dir, traction):
     from silofoam import flowrate
     case = os.path.join(case_dir, "hopper")
     hopper_case(case, 30)
-    run("/usr/bin/python3 -m silofoam.silomesh .", case, log="log.silomesh")
+    run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
+        log="log.silomesh")
     numerics = os.path.join(case, "system", "presetNumerics")
     with open(numerics) as f:
         text = f.read()
@@ -357,9 +358,6 @@ def test_conical_hopper_wall_traction(case_dir, traction):
         with open(numerics, "w") as f:
             f.write(text.replace("transposeAtWalls zero;",
                                  "transposeAtWalls %s;" % traction))
-    geo = silomesh.read_silo_dict(case)
-    for i, cmd in enumerate(geo.mesh_commands()):
-        run(cmd, case, log="log.mesh%d" % i)
     control = os.path.join(case, "system", "controlDict")
     with open(control) as f:
         text = f.read()
