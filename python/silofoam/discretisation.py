@@ -38,26 +38,28 @@ def _row(q, q0, dq0):
 #: (orifices, preset): (Q_hat of the preset, relative error, grid limit Q0,
 #: its uncertainty)
 MEASURED = {
-    (2, "fast"): _row(58.00, Q0_TWO, DQ0_TWO),
-    (2, "accurate"): _row(59.34, Q0_TWO, DQ0_TWO),
+    # the courant scheme (session 10): graded 16, 32 and 48 orifice cells,
+    # dt by maxCo 0.5 up to 0.025, t = 0 ... 16 from rest, fit t >= 8
+    (2, "fast"): _row(59.76, Q0_TWO, DQ0_TWO),
+    (2, "courant32"): _row(60.88, Q0_TWO, DQ0_TWO),
+    (2, "accurate"): _row(61.30, Q0_TWO, DQ0_TWO),
+    (2, "converged8"): _row(58.00, Q0_TWO, DQ0_TWO),
+    (2, "converged16"): _row(59.34, Q0_TWO, DQ0_TWO),
     (2, "coarse"): _row(43.63, Q0_TWO, DQ0_TWO),
     (2, "standard"): _row(47.52, Q0_TWO, DQ0_TWO),
     (2, "fine"): _row(51.33, Q0_TWO, DQ0_TWO),
     (2, "graded8"): _row(47.49, Q0_TWO, DQ0_TWO),
     (2, "graded16"): _row(53.49, Q0_TWO, DQ0_TWO),
-    # the courant scheme (session 9): dt at the Courant bound; the window's
-    # halves differ by 1 % (courant16) and 8 % (courant32, not steady)
-    (2, "courant16"): _row(58.85, Q0_TWO, DQ0_TWO),
-    (2, "courant32"): _row(61.30, Q0_TWO, DQ0_TWO),
-    (1, "fast"): _row(29.83, Q0_ONE, DQ0_ONE),
-    (1, "accurate"): _row(31.09, Q0_ONE, DQ0_ONE),
+    (1, "fast"): _row(31.14, Q0_ONE, DQ0_ONE),
+    (1, "courant32"): _row(31.83, Q0_ONE, DQ0_ONE),
+    (1, "accurate"): _row(32.03, Q0_ONE, DQ0_ONE),
+    (1, "converged8"): _row(29.83, Q0_ONE, DQ0_ONE),
+    (1, "converged16"): _row(31.09, Q0_ONE, DQ0_ONE),
     (1, "coarse"): _row(21.74, Q0_ONE, DQ0_ONE),
     (1, "standard"): _row(23.99, Q0_ONE, DQ0_ONE),
     (1, "fine"): _row(26.18, Q0_ONE, DQ0_ONE),
     (1, "graded8"): _row(23.97, Q0_ONE, DQ0_ONE),
     (1, "graded16"): _row(27.37, Q0_ONE, DQ0_ONE),
-    (1, "courant16"): _row(30.31, Q0_ONE, DQ0_ONE),
-    (1, "courant32"): _row(31.36, Q0_ONE, DQ0_ONE),
 }
 
 GEOMETRY = {"siloWidth": 150, "siloHeight": 150, "fillHeight": 140,

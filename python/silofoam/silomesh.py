@@ -65,7 +65,7 @@ A preset fixes the mesh, the time stepping and the face viscosity (its
 ``system/presetNumerics`` (included by constant/granularProperties).
 With ``cellsAcross`` or explicit graded entries the optional ``scheme``
 entry picks viscousLimit (default: the standard preset's controls),
-converged (the fast preset's) or courant (courant16's).  Measured Q-hat
+converged (the converged8 preset's) or courant (the fast preset's).  Measured Q-hat
 and wall time of each preset: tutorials/silo/README.md.
 
 Run as ``python3 -m silofoam.silomesh CASE`` (the tutorials' Allrun does);
@@ -94,8 +94,8 @@ KEYS = {
     "refinementMargin": "graded mesh: width of the fine region beyond the "
                         "openings and above the floor (d)",
     "expansionRatio": "graded mesh: largest size ratio of neighbour cells",
-    "preset": "fast, accurate, coarse, standard, fine, graded8, graded16, "
-              "courant16 or courant32 "
+    "preset": "fast, courant32, accurate, converged8, converged16, coarse, "
+              "standard, fine, graded8 or graded16 "
               "(sets the mesh, the time stepping and the face viscosity)",
     "geometry": "planar (default; a slab of thickness d) or axisymmetric "
                 "(a cylinder on a wedge mesh)",
@@ -111,11 +111,14 @@ GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
                "expansionRatio")
 
 #: Resolution presets: the mesh, the scheme and the time-step controls
-#: (docs/numerics.md, docs/accuracy.md).  fast and accurate (graded,
-#: converged scheme, harmonic face viscosity) are the ones to use: fast is
-#: 6.8 % below the two-orifice grid limit in 54 s serial, accurate 4.6 %
-#: in about 4 minutes on 2 cores (one orifice: 7.9 % and 4.0 %).  The
-#: viscous-limit presets stay selectable for comparison.  With the paper's W = 9.375 d the uniform
+#: (docs/numerics.md, docs/accuracy.md).  fast, courant32 and accurate
+#: (graded, 16, 32 and 48 cells across an orifice, courant scheme) are the
+#: ones to use; their measured errors and wall times are in
+#: discretisation.MEASURED and tutorials/silo/README.md.  converged8 and
+#: converged16 (the fast and accurate presets of sessions 7 to 9: the
+#: converged scheme at a fixed dt) and the viscous-limit presets stay
+#: selectable for comparison; the axisymmetric tutorials and their
+#: references use converged8.  With the paper's W = 9.375 d the uniform
 #: presets put 6, 8 and 12 cells across an orifice; below about 6 cells
 #: it stays on the creeping branch.
 #: The graded presets refine only around the openings (n cells across
@@ -133,8 +136,12 @@ GRADED_PRESET = dict(bulkCellSize=3.125, refinementMargin=9.375,
 #:   between grain cells and dt = maxDeltaT (maxViscousNo off);
 #: - courant: converged with the exact (zero) transpose traction on the
 #:   walls (transposeAtWalls zero), which removes the instability above a
-#:   viscous number of 50, and dt set by maxCo alone (maxDeltaT 0.1 is a
-#:   cap; docs/numerics.md "Session 9").
+#:   viscous number of 50 (docs/numerics.md "Session 9"), without the
+#:   time-derivative flux correction (ddtFluxCorrection none), whose
+#:   weight made the steady flow rate depend on dt by 3 %, and dt set by
+#:   maxCo up to maxDeltaT 0.025, above which the free surface in the
+#:   bulk cells develops column-wise wiggles that lose grains through the
+#:   top (docs/numerics.md "Session 10").
 #: Each is written to system/presetSolution (fvSolution PIMPLE) and
 #: system/presetNumerics (granularProperties).
 SCHEMES = {
@@ -152,15 +159,20 @@ SCHEMES = {
 SCHEMES["courant"] = {
     "solution": SCHEMES["converged"]["solution"],
     "numerics": SCHEMES["converged"]["numerics"]
-    + [("transposeAtWalls", "zero")]}
+    + [("transposeAtWalls", "zero"), ("ddtFluxCorrection", "none")]}
 _VISCOUS = dict(scheme="viscousLimit", maxCo=0.5, maxDeltaT=0.05)
 _CONVERGED = dict(scheme="converged", maxCo=0.5)
-_COURANT = dict(scheme="courant", maxCo=0.5, maxDeltaT=0.1)
+_COURANT = dict(scheme="courant", maxCo=0.5, maxDeltaT=0.025)
 PRESETS = {
-    "fast": dict(_CONVERGED, graded=dict(GRADED_PRESET, orificeCells=8),
-                 maxDeltaT=0.0125),
-    "accurate": dict(_CONVERGED, graded=dict(GRADED_PRESET, orificeCells=16),
-                     maxDeltaT=0.0075),
+    "fast": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=16)),
+    "courant32": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=32)),
+    "accurate": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=48)),
+    "converged8": dict(_CONVERGED,
+                       graded=dict(GRADED_PRESET, orificeCells=8),
+                       maxDeltaT=0.0125),
+    "converged16": dict(_CONVERGED,
+                        graded=dict(GRADED_PRESET, orificeCells=16),
+                        maxDeltaT=0.0075),
     "coarse": dict(_VISCOUS, cellsAcross=96, maxViscousNo=10),
     "standard": dict(_VISCOUS, cellsAcross=128, maxViscousNo=5),
     "fine": dict(_VISCOUS, cellsAcross=192, maxViscousNo=5),
@@ -168,8 +180,6 @@ PRESETS = {
                     maxViscousNo=5),
     "graded16": dict(_VISCOUS, graded=dict(GRADED_PRESET, orificeCells=16),
                      maxViscousNo=5),
-    "courant16": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=16)),
-    "courant32": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=32)),
 }
 CONTROLS = ("scheme", "maxCo", "maxDeltaT", "maxViscousNo")
 #: Opening angle of the axisymmetric wedge (degrees)
@@ -178,8 +188,8 @@ GEOMETRIES = ("planar", "axisymmetric")
 #: Allowed hopper half-angles (degrees from the axis)
 HOPPER_ANGLES = (5.0, 60.0)
 #: The time stepping of an explicit mesh, per scheme
-EXPLICIT_CONTROLS = {"viscousLimit": "standard", "converged": "fast",
-                     "courant": "courant16"}
+EXPLICIT_CONTROLS = {"viscousLimit": "standard", "converged": "converged8",
+                     "courant": "fast"}
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
   siloFoam: written by silofoam.silomesh from system/siloDict; do not edit
@@ -995,7 +1005,8 @@ def main(argv=None):
           % "; ".join(cmd for _, cmd in geo.mesh_commands()))
     if geo.hopper is not None:
         print("silomesh: WARNING: conical hopper flow rates are not yet "
-              "resolution-independent: fast and accurate agree within "
+              "resolution-independent: converged8 and converged16 agree "
+              "within "
               "0.3 % at 30 degrees, not at 15, 45 or 60 (docs/numerics.md "
               "\"The conical hopper\"); check a resolution pair")
     if mesh:

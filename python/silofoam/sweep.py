@@ -2,7 +2,7 @@
 
     python3 -m silofoam.sweep beverloo  [--values 4.6875,9.375,...] ...
     python3 -m silofoam.sweep dip       [--values 0,4.6875,...] --friction medium
-    python3 -m silofoam.sweep hopper    [--values 15,30,45,60] --preset fast
+    python3 -m silofoam.sweep hopper    [--values 15,30,45,60] --preset converged8
 
 Each value becomes a case folder under the sweep directory (default
 run/sweeps/<name>); cases run concurrently, --jobs at a time (default: the
@@ -52,7 +52,7 @@ SWEEPS = {
                  [4.6875, 7.03125, 9.375, 14.0625, 18.75]),
     "dip": ("twoOrifice", "separation",
             [0.0, 2.34375, 4.6875, 9.375, 18.75, 28.125, 42.1875]),
-    # the axisymmetric cylinder: D from 7 d up (at the fast preset a
+    # the axisymmetric cylinder: D from 7 d up (at the converged8 preset a
     # smaller orifice puts the viscous number of its cells above 50)
     "cylinder": ("cylinder", "orificeWidth",
                  [7.03125, 9.375, 11.71875, 14.0625, 18.75]),

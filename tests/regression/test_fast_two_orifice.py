@@ -1,12 +1,15 @@
-"""The fast preset (converged scheme) on the two-orifice silo, and the
+"""The fast preset (courant scheme) on the two-orifice silo, and the
 engineer's outputs on that real run.
 
-The twoOrifice tutorial at preset fast (graded n = 8; SIMPLEC with 4 outer
-iterations, both-sides diffusion, harmonic face viscosity, dt = 0.0125),
-run to t = 5 from rest and written each time unit.  Checks:
-- Q_hat over t in [1, 5] within 0.5 % of the reference 46.35, measured
-  with this solver and these settings on 2026-12-15 (a start-up window:
-  a regression value, not the preset's flow rate, docs/accuracy.md);
+The twoOrifice tutorial at preset fast (graded n = 16; SIMPLEC with 4
+outer iterations, both-sides diffusion, harmonic face viscosity, the zero
+transpose traction on walls, no time-derivative flux correction, dt by
+maxCo 0.5 up to 0.025), run to t = 5 from rest and written each time
+unit.  Checks:
+- Q_hat over t in [1, 5] within 0.5 % of the reference 45.25, measured
+  with this solver and these settings on 2026-12-15 in session 10 (a
+  start-up window: a regression value, not the preset's flow rate,
+  docs/accuracy.md);
 - the grain mass balance closes to 1e-6;
 - every step logs 4 outer iterations and the progress line reports each
   time unit with the same Q_hat as the grain volume (1 % over t = 4 ... 5);
@@ -29,7 +32,7 @@ from foamcase import run
 from silocase import grain_volume_rate, progress_lines, silo_case
 from silofoam import flowrate, orifice, snapshot, walls
 
-Q_REF = 46.35
+Q_REF = 45.25
 Q_TOL = 0.005
 
 

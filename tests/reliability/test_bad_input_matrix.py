@@ -145,6 +145,8 @@ GRANULAR_CASES = [
      [GP, "faceViscosity", "harmonical", "linear", "harmonic"]),
     ("bad_transposeAtWalls", {"transposeAtWalls": "none"},
      [GP, "transposeAtWalls", "none", "cellGradient", "zero"]),
+    ("bad_ddtFluxCorrection", {"ddtFluxCorrection": "off"},
+     [GP, "ddtFluxCorrection", "off", "standard", "none"]),
     ("negative_transposeStabilisation", {"transposeStabilisation": -1},
      [GP, "transposeStabilisation", "-1", "[0, 10]"]),
     ("transposeStabilisation_without_etaDifference",

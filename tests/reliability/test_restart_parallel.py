@@ -15,8 +15,9 @@ Parallel: decomposePar (simple, 2 x 1) and mpirun -np 2 granularInterFoam
 rebuilds the fields and siloFlowRate reads the parallel postProcessing.
 MPI as root needs OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM), set by etc/bashrc.
 
-The same for the converged scheme (preset fast: graded n = 8, SIMPLEC with
-4 outer iterations, harmonic face viscosity) to t = 2: a restart at t = 1
+The same for the courant scheme (preset fast: graded n = 16, SIMPLEC with
+4 outer iterations, harmonic face viscosity, no time-derivative flux
+correction, dt by maxCo) to t = 2: a restart at t = 1
 repeats the uninterrupted run (bound 1e-12) and 2 ranks give Q_hat within
 0.5 % of serial.
 """

@@ -15,6 +15,9 @@ import pytest
 from foamcase import write_dict
 from silofoam import flowrate
 
+#: The preset of the planar tutorials (their siloDict)
+TUTORIAL_PRESET = "courant32"
+
 
 def write_logs(case, t, V, fluxes):
     os.makedirs(os.path.join(case, "postProcessing", "grainVolume", "0"))
@@ -108,16 +111,18 @@ def tutorial_copy(tmp_path, name="twoOrifice"):
 def test_measured_error_of_the_tutorials(tmp_path, name, orifices):
     from silofoam import discretisation
     err = discretisation.measured_error(tutorial_copy(tmp_path, name))
-    q, rel, q0, _ = discretisation.MEASURED[(orifices, "accurate")]
+    q, rel, q0, _ = discretisation.MEASURED[(orifices, TUTORIAL_PRESET)]
     assert err["relative"] == rel == round(q / q0 - 1, 3)
     assert err["orifices"] == orifices
-    assert err["preset"] == "accurate" and err["source"] == "docs/accuracy.md"
+    assert err["preset"] == TUTORIAL_PRESET
+    assert err["source"] == "docs/accuracy.md"
 
 
 @pytest.mark.parametrize("file,old,new,why", [
     ("system/siloDict", "separation      18.75;", "separation      9.375;",
      "separation = 9.375"),
-    ("system/siloDict", "preset          accurate;", "cellsAcross 100;",
+    ("system/siloDict", "preset          %s;" % TUTORIAL_PRESET,
+     "cellsAcross 100;",
      "no measured preset"),
     ("constant/transportProperties", "etaMax      1800;", "etaMax      300;",
      "etaMax = 300"),
@@ -154,9 +159,10 @@ def test_flow_rate_reports_the_discretisation_error(tmp_path, capsys):
     from silofoam import discretisation
     assert flowrate.main([case, "--skip", "10"]) == 0
     out = capsys.readouterr().out
-    _, rel, q0, dq0 = discretisation.MEASURED[(2, "accurate")]
+    _, rel, q0, dq0 = discretisation.MEASURED[(2, TUTORIAL_PRESET)]
     assert "statistical error; discretisation error %+.1f %% against the " \
-        "grid limit %.1f ± %.1f (preset accurate" % (100 * rel, q0, dq0) \
+        "grid limit %.1f ± %.1f (preset %s" \
+        % (100 * rel, q0, dq0, TUTORIAL_PRESET) \
         in out
     with open(os.path.join(case, "flowRate.json")) as f:
         assert json.load(f)["discretisation_error"]["relative"] == rel

@@ -208,11 +208,12 @@ def test_bad_scheme_is_refused(case_dir, lines, text):
 
 
 @pytest.mark.parametrize("lines,scheme", [
-    ("preset fast;\n", "converged"),
+    ("preset converged8;\n", "converged"),
+    ("preset fast;\n", "courant"),
     ("preset standard;\n", "viscousLimit"),
     ("cellsAcross 128;\nscheme converged;\n", "converged"),
     ("cellsAcross 128;\n", "viscousLimit"),
-    ("preset courant16;\n", "courant"),
+    ("preset accurate;\n", "courant"),
     ("cellsAcross 128;\nscheme courant;\n", "courant"),
 ])
 def test_scheme_files(case_dir, lines, scheme):
@@ -230,8 +231,8 @@ def test_scheme_files(case_dir, lines, scheme):
                                     "granularProperties"))
     if scheme in ("converged", "courant"):
         assert "maxViscousNo" not in ctrl
-        if scheme == "courant":         # maxCo sets dt; 0.1 is a cap
-            assert ctrl["maxDeltaT"] == 0.1
+        if scheme == "courant":         # maxCo sets dt; 0.025 is a cap
+            assert ctrl["maxDeltaT"] == 0.025
         else:
             assert ctrl["maxDeltaT"] <= 0.0125
         assert pimple["nOuterCorrectors"] == 4 and \
@@ -240,6 +241,8 @@ def test_scheme_files(case_dir, lines, scheme):
         assert gp["transposeStabilisation"] == 1
         assert gp.get("transposeAtWalls", "cellGradient") == (
             "zero" if scheme == "courant" else "cellGradient")
+        assert gp.get("ddtFluxCorrection", "standard") == (
+            "none" if scheme == "courant" else "standard")
     else:
         assert ctrl["maxViscousNo"] == 5 and ctrl["maxDeltaT"] == 0.05
         assert pimple["nOuterCorrectors"] == 1 and pimple["nCorrectors"] == 3

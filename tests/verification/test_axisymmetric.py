@@ -261,7 +261,7 @@ def hopper_case(case, angle, extra=""):
 @pytest.mark.parametrize("angle", [15, 60])
 def test_conical_hopper_mesh(case_dir, angle):
     """checkMesh passes on the wedge, the axis has no faces left, the
-    orifice radius is 4 faces (fast: 8 cells across D), every cell has a
+    orifice radius is 4 faces (converged8: 8 cells across D), every cell has a
     positive volume, and the wedge's volume times pi/sin(angle/2) is the
     cone plus the cylinder above it (to the cos(angle/2) of the chord)."""
     case = os.path.join(case_dir, "hopper")
@@ -329,7 +329,7 @@ def test_conical_hopper_refusals(case_dir, edits, texts):
         assert t in str(err.value), (t, str(err.value))
 
 
-#: Q_hat of the 30-degree hopper, fast preset, t = 0.5 ... 1.5 from rest
+#: Q_hat of the 30-degree hopper, converged8 preset, t = 0.5 ... 1.5 from rest
 #: (the start-up; measured here 2026-12-15 with this solver; the steady
 #: t = 8 ... 16 value is 119.98)
 HOPPER_START_Q = 80.97
@@ -337,7 +337,7 @@ HOPPER_START_Q = 80.97
 
 @pytest.mark.parametrize("traction", ["zero", "cellGradient"])
 def test_conical_hopper_wall_traction(case_dir, traction):
-    """The 30-degree hopper at the fast preset, t = 0 ... 1.5: with the
+    """The 30-degree hopper at the converged8 preset, t = 0 ... 1.5: with the
     exact (zero) transpose traction on its walls, which silomesh writes
     for hopper meshes, it runs with alpha in [0, 1] to 1e-5 (measured
     3e-6, MULES) and the grain

@@ -14,7 +14,9 @@ Gravity along the slope is applied as the explicit body force of
 granularInterFoam (bodyForceDirection), so p_rgh stays periodic.
 
 Checks, for both face interpolations of eta (granularProperties
-faceViscosity linear and harmonic): RMS(u - u_exact)/u_surface <= 0.02
+faceViscosity linear and harmonic), and with the courant scheme's
+converged steps (SIMPLEC, 4 outer iterations, transposeAtWalls zero,
+ddtFluxCorrection none): RMS(u - u_exact)/u_surface <= 0.02
 over the grain cells and
 max|p - p_exact| <= 1 % of rho g cos(theta) h.
 """
@@ -46,7 +48,15 @@ def bagnold(y, c=MEDIUM, tan=TAN_THETA, h=H_GRAIN):
     return u, p
 
 
-def make_bagnold_case(path, face_viscosity="linear"):
+#: The courant scheme's coupling and numerics (silomesh.SCHEMES["courant"]):
+#: converged steps without the time-derivative flux correction
+COURANT_PIMPLE = {"consistent": "yes", "nOuterCorrectors": 4,
+                  "nCorrectors": 1}
+COURANT_NUMERICS = {"transposeStabilisation": 1, "transposeAtWalls": "zero",
+                    "ddtFluxCorrection": "none"}
+
+
+def make_bagnold_case(path, face_viscosity="linear", scheme="viscousLimit"):
     theta = math.atan(TAN_THETA)
     g = (math.sin(theta), -math.cos(theta), 0.0)
     patches = {
@@ -67,10 +77,13 @@ def make_bagnold_case(path, face_viscosity="linear"):
                block_box(1, NY, 1, 10.0, H_DOMAIN, 1.0, patches))
     write_dict(os.path.join(path, "system", "controlDict"),
                control(END, 1e-3, END / 3, 0.1))
-    write_common(path, g, granular={"bodyForceDirection": "(1 0 0)",
-                                    "faceViscosity": face_viscosity},
-                 pimple_extra={"pRefPoint": "(5 %r 0.5)" % (H_DOMAIN - 0.1),
-                               "pRefValue": 0})
+    granular = {"bodyForceDirection": "(1 0 0)",
+                "faceViscosity": face_viscosity}
+    pimple = {"pRefPoint": "(5 %r 0.5)" % (H_DOMAIN - 0.1), "pRefValue": 0}
+    if scheme == "courant":
+        granular.update(COURANT_NUMERICS)
+        pimple.update(COURANT_PIMPLE)
+    write_common(path, g, granular=granular, pimple_extra=pimple)
     wall = {"type": "noSlip"}
     cyc = {"type": "cyclic"}
     empty = {"type": "empty"}
@@ -92,9 +105,11 @@ def latest_time(path):
     return max(times, key=float)
 
 
-@pytest.mark.parametrize("face_viscosity", ["linear", "harmonic"])
-def test_bagnold_profile(case_dir, face_viscosity):
-    make_bagnold_case(case_dir, face_viscosity)
+@pytest.mark.parametrize("face_viscosity,scheme", [
+    ("linear", "viscousLimit"), ("harmonic", "viscousLimit"),
+    ("harmonic", "courant")])
+def test_bagnold_profile(case_dir, face_viscosity, scheme):
+    make_bagnold_case(case_dir, face_viscosity, scheme)
     run("granularInterFoam", case_dir, log="log.granularInterFoam")
     t = latest_time(case_dir)
     assert abs(float(t) - END) < 1e-6

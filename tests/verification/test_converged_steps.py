@@ -8,9 +8,9 @@ outerIterationMonitor.H, docs/numerics.md "Converged steps").
 - Every step logs its outer iterations and final residuals.
 - A step whose outer iterations miss the residualControl criteria is
   reported and the next step is half as long.
-- The courant preset runs the two-orifice silo at a viscous number of
-  130, where the converged presets' cell-gradient wall traction makes the
-  guard stop it.
+- The courant scheme (preset fast) runs the two-orifice silo at a
+  viscous number of 130, where the converged scheme's cell-gradient wall
+  traction makes the guard stop it.
 """
 
 import os
@@ -29,14 +29,19 @@ CONVERGED = {"consistent": "yes", "nOuterCorrectors": 4,
                                  "nu1": {"tolerance": 1e-2, "relTol": 0}}}
 
 
-@pytest.mark.parametrize("stabilisation,face", [(0, "linear"), (1, "linear"),
-                                               (1, "harmonic")])
-def test_column_at_rest_converged_steps(case_dir, stabilisation, face):
+@pytest.mark.parametrize("stabilisation,face,flux", [
+    (0, "linear", "standard"), (1, "linear", "standard"),
+    (1, "harmonic", "standard"), (1, "harmonic", "none")])
+def test_column_at_rest_converged_steps(case_dir, stabilisation, face, flux):
     """With and without both-sides diffusion of the transpose term
     (granularProperties transposeStabilisation): it cancels in a
     converged step, so the exact solution is kept; also with the
-    harmonic face viscosity of the converged presets."""
+    harmonic face viscosity of the converged presets, and without the
+    time-derivative flux correction of the courant scheme
+    (ddtFluxCorrection none)."""
     granular, pimple = {"faceViscosity": face}, CONVERGED
+    if flux != "standard":
+        granular["ddtFluxCorrection"] = flux
     if stabilisation:
         # the lagged Laplacian of velocities of 1e-11 keeps U's normalised
         # residual at round-off level 1e-2: the criteria are p_rgh and eta
@@ -83,8 +88,9 @@ def test_unconverged_step_halves_the_next(case_dir):
 
 @pytest.mark.parametrize("traction", ["zero", "cellGradient"])
 def test_courant_scheme_beyond_the_viscous_limit(traction):
-    """The courant preset (courant16: the converged scheme with the exact,
-    zero, transpose traction on the walls, dt set by maxCo) on the
+    """The courant scheme (preset fast, 16 cells across each orifice: the
+    converged scheme with the exact, zero, transpose traction on the walls
+    and no time-derivative flux correction, dt set by maxCo) on the
     two-orifice silo, t = 0 ... 1.5, at dt up to 0.025 (maxDeltaT 0.025
     here, to compare at one dt), a viscous number 1800 dt/dx_o^2 of 130
     at the orifice cells: it runs, every step converged in its 4 outer
@@ -93,7 +99,7 @@ def test_courant_scheme_beyond_the_viscous_limit(traction):
     stops the same run (measured at t = 0.51, in a floor cell)."""
     from silocase import edit, silo_case
     case = silo_case("test_converged_steps", "courant_" + traction,
-                     preset="courant16",
+                     preset="fast",
                      control={"endTime": 1.5, "writeInterval": 1.5})
     edit(case, "system/presetControls", r"(?m)^maxDeltaT\s+[^;]+;",
          "maxDeltaT 0.025;")
@@ -109,7 +115,7 @@ def test_courant_scheme_beyond_the_viscous_limit(traction):
         assert code == 0, out[-2000:]
         assert max(steps) == pytest.approx(0.025, rel=0.01)
         dxo = 9.375 / 16
-        print("courant16: %d steps, dt up to %g (viscous number %.0f)"
+        print("fast: %d steps, dt up to %g (viscous number %.0f)"
               % (len(steps), max(steps), 1800 * max(steps) / dxo ** 2))
         assert len(re.findall(r"(?m)^Outer iterations: \d+ of 4", out)) \
             == len(re.findall(r"(?m)^Time = ", out))

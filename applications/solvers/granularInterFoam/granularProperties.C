@@ -15,6 +15,7 @@ const Foam::wordList Foam::granularProperties::keywords
     "transposeStabilisation",
     "faceViscosity",
     "transposeAtWalls",
+    "ddtFluxCorrection",
     "wallFriction",
     "dilatancy"
 });
@@ -39,6 +40,13 @@ Foam::granularProperties::wallTractionNames
 ({
     { wallTraction::cellGradient, "cellGradient" },
     { wallTraction::zero, "zero" },
+});
+
+const Foam::Enum<Foam::granularProperties::fluxCorrection>
+Foam::granularProperties::fluxCorrectionNames
+({
+    { fluxCorrection::standard, "standard" },
+    { fluxCorrection::none, "none" },
 });
 
 
@@ -86,6 +94,7 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
     transposeStabilisation_(0),
     faceViscosity_(faceInterpolation::linear),
     transposeAtWalls_(wallTraction::cellGradient),
+    ddtFluxCorrection_(fluxCorrection::standard),
     bodyForce_(false),
     bodyForceDirection_(Zero)
 {
@@ -112,6 +121,8 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
                      faceViscosity_);
     readOptionalEnum(*this, "transposeAtWalls", wallTractionNames,
                      transposeAtWalls_);
+    readOptionalEnum(*this, "ddtFluxCorrection", fluxCorrectionNames,
+                     ddtFluxCorrection_);
     if (found("transposeStabilisation"))
     {
         transposeStabilisation_ = granularEntryChecks::readScalar
@@ -143,7 +154,9 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
         << "    faceViscosity "
         << faceInterpolationNames[faceViscosity_] << nl
         << "    transposeAtWalls "
-        << wallTractionNames[transposeAtWalls_] << nl;
+        << wallTractionNames[transposeAtWalls_] << nl
+        << "    ddtFluxCorrection "
+        << fluxCorrectionNames[ddtFluxCorrection_] << nl;
 }
 
 

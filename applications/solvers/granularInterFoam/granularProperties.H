@@ -33,6 +33,11 @@ Usage
         // (noSlip): cellGradient (default; the cell gradient extrapolated
         // to the wall) or zero (its exact value); see viscousTransposeTerm.H
         transposeAtWalls   cellGradient;
+        // Optional: the time-derivative correction of the face flux in
+        // pEqn.H: standard (default; OpenFOAM's fvc::ddtCorr) or none (the
+        // face flux from HbyA alone, whose steady state does not depend on
+        // deltaT; docs/numerics.md "Session 10")
+        ddtFluxCorrection  standard;
 
         // Optional: front/back wall friction (wallFrictionModel.H); none
         // if absent
@@ -98,6 +103,12 @@ public:
     //- Names of the wall tractions
     static const Enum<wallTraction> wallTractionNames;
 
+    //- Time-derivative corrections of the face flux
+    enum class fluxCorrection { standard, none };
+
+    //- Names of the flux corrections
+    static const Enum<fluxCorrection> fluxCorrectionNames;
+
 private:
 
     // Private Data
@@ -113,6 +124,9 @@ private:
 
         //- Transpose traction on walls with one velocity
         wallTraction transposeAtWalls_;
+
+        //- Time-derivative correction of the face flux
+        fluxCorrection ddtFluxCorrection_;
 
         //- Body-force direction given
         bool bodyForce_;
@@ -152,6 +166,12 @@ public:
 
         //- Transpose traction on walls with one velocity
         wallTraction transposeAtWalls() const { return transposeAtWalls_; }
+
+        //- Time-derivative correction of the face flux
+        fluxCorrection ddtFluxCorrection() const
+        {
+            return ddtFluxCorrection_;
+        }
 
         //- Both-sides diffusion coefficient c (0: off)
         scalar transposeStabilisation() const

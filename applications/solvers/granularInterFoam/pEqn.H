@@ -24,12 +24,21 @@
     }
 
     volVectorField HbyA(constrainHbyA(rAU()*UEqn.H(), U, p_rgh));
-    surfaceScalarField phiHbyA
+    surfaceScalarField phiHbyA("phiHbyA", fvc::flux(HbyA));
+
+    // The old flux's departure from the interpolated velocity (fvc::ddtCorr)
+    // unless granularProperties ddtFluxCorrection is none: its weight
+    // 1 - |dphi|/|phi| makes the steady state depend on deltaT, by 3 % at
+    // the Courant bound of the silo (docs/numerics.md "Session 10")
+    if
     (
-        "phiHbyA",
-        fvc::flux(HbyA)
-      + MRF.zeroFilter(fvc::interpolate(rho*rAtU())*fvc::ddtCorr(U, phi, Uf))
-    );
+        granularProps.ddtFluxCorrection()
+     == granularProperties::fluxCorrection::standard
+    )
+    {
+        phiHbyA +=
+            MRF.zeroFilter(fvc::interpolate(rho*rAtU())*fvc::ddtCorr(U, phi, Uf));
+    }
     MRF.makeRelative(phiHbyA);
 
     if (pimple.consistent())
