@@ -17,9 +17,12 @@ writes docs/accuracy-per-second.md and docs/accuracy-per-second.png.
 
 Configurations: the uniform presets (coarse, standard; fine with
 --only fine), the graded meshes with the viscous-limited PISO scheme
-(linear face viscosity), and the graded meshes with the converged scheme
-(SIMPLEC, 4 outer iterations, both-sides diffusion, harmonic face
-viscosity; presets fast and accurate; docs/numerics.md).
+(linear face viscosity), the graded meshes with the converged scheme at a
+fixed dt (SIMPLEC, 4 outer iterations, both-sides diffusion, harmonic face
+viscosity; presets converged8 and converged16), and with the courant
+scheme (the same with the zero wall traction of the transpose term, no
+time-derivative flux correction and dt by maxCo up to 0.025; presets
+fast, courant32 and accurate; docs/numerics.md "Session 10").
 
 --smoke: one graded case of 4 orifice cells to t = 1 (fit over
 t >= 0.5) in benchmarks/_work/smoke_accuracy_per_second, table there.
@@ -51,11 +54,17 @@ CONFIGS = {
     "graded8": ("preset graded8;\n", "graded n = 8, PISO (graded8)"),
     "graded12": ("orificeCells 12;\n" + GRADED, "graded n = 12, PISO"),
     "graded16": ("preset graded16;\n", "graded n = 16, PISO (graded16)"),
-    "fast": ("preset fast;\n", "converged n = 8, dt 0.0125 (preset fast)"),
+    "converged8": ("preset converged8;\n",
+                   "converged n = 8, dt 0.0125 (preset converged8)"),
     "converged12": ("orificeCells 12;\n" + GRADED + "scheme converged;\n",
                     "converged n = 12, dt 0.0125"),
-    "accurate": ("preset accurate;\n",
-                 "converged n = 16, dt 0.0075 (preset accurate)"),
+    "converged16": ("preset converged16;\n",
+                    "converged n = 16, dt 0.0075 (preset converged16)"),
+    "fast": ("preset fast;\n", "courant n = 16 (preset fast)"),
+    "courant24": ("orificeCells 24;\n" + GRADED + "scheme courant;\n",
+                  "courant n = 24"),
+    "courant32": ("preset courant32;\n", "courant n = 32 (preset courant32)"),
+    "accurate": ("preset accurate;\n", "courant n = 48 (preset accurate)"),
 }
 #: run by default (fine takes half an hour: --only fine)
 DEFAULT = [k for k in CONFIGS if k != "fine"]

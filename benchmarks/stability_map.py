@@ -1,7 +1,8 @@
 """Stability map of granularInterFoam at the extremes (docs/stability.md).
 
-One axis at a time from the two-orifice silo of a preset (coarse N = 96 or
-standard N = 128; medium friction, etaMax 1800, t = 0 ... END from rest):
+One axis at a time from the two-orifice silo of a preset (coarse N = 96,
+standard N = 128, or fast: graded, 16 cells across each orifice, the
+courant scheme; medium friction, etaMax 1800, t = 0 ... END from rest):
 friction beyond high, Hele-Shaw F up to 2/15 per d (the paper's 2) and
 beyond, nonlocal A up to 2, phiG up to 1, orifice width from 2 cells to
 about 80 % of the silo, etaMax from 1e2 to 1e5, time steps beyond the
@@ -15,7 +16,7 @@ controller's limits, and combinations.  Each run is classified:
                    row gives the step it stopped at and the guard's
                    message (field, cell, position, time)
 
-    /usr/bin/python3 benchmarks/stability_map.py [--preset standard]
+    /usr/bin/python3 benchmarks/stability_map.py [--preset standard|fast]
         [--jobs 2] [--only NAME,...] [--table]
     /usr/bin/python3 benchmarks/stability_map.py --smoke
 
@@ -43,10 +44,11 @@ sys.path.insert(0, os.path.join(ROOT, "python"))
 from silofoam import flowrate  # noqa: E402
 from silofoam.foamfield import read_internal_scalar  # noqa: E402
 
-#: preset: (work folder, table, cells across the silo)
+#: preset: (work folder, table, cells across the silo; None: graded)
 PRESETS = {
     "coarse": ("stability", "stability-table.md", 96),
     "standard": ("stability_standard", "stability-table-standard.md", 128),
+    "fast": ("stability_fast", "stability-table-fast.md", None),
     "smoke": ("smoke_stability", None, 32),
 }
 SILO_WIDTH = 150.0      # the tutorials' siloWidth in d
@@ -112,7 +114,27 @@ CASES = {
                                   FRICTION(1.0, 0.7) + WALL(2 / 15)),
     "A_2_phiG_1": ("combination", "twoOrifice", 8,
                    NONLOCAL(2.0) + DILATANCY(1.0)),
+    # the graded preset's own versions of the cases above that need a
+    # uniform mesh or the viscous-number limit: the narrow opening as the
+    # standard map's (2.34 d, 16 cells of 0.15 d), and 4 times the
+    # courant scheme's dt cap (the free-surface limit, docs/numerics.md
+    # "Session 10"); the 80 % opening needs orifice cells larger than the
+    # bulk cells, which silomesh refuses
+    "W_2.34d": ("orifice width (single)", "singleOrifice", 8,
+                [("system/siloDict", r"(?m)^(orificeWidth\s+)[^;]+;",
+                  r"\g<1>2.34375;")]),
+    "maxDeltaT_0.1": ("time step", "twoOrifice", 8,
+                      CONTROL("maxDeltaT", 0.1)),
 }
+#: the cases of a uniform-mesh map only, and of a graded one only
+UNIFORM_ONLY = ("W_2cells", "W_79pct", "viscousNo_100")
+GRADED_ONLY = ("W_2.34d", "maxDeltaT_0.1")
+
+
+def map_cases(preset):
+    """The names of the cases of PRESET's map, in the order of CASES."""
+    skip = GRADED_ONLY if PRESETS[preset][2] else UNIFORM_ONLY
+    return [n for n in CASES if n not in skip]
 
 
 def edit(case, rel, pattern, repl):
@@ -267,7 +289,7 @@ def main(argv=None):
     ends = {}               # end time per case; the map's by default
     if a.smoke:             # the guard stops fixed_dt_5 at its first step
         a.preset, a.only, ends = "smoke", "base,fixed_dt_5", {"base": 0.1}
-    names = a.only.split(",") if a.only else list(CASES)
+    names = a.only.split(",") if a.only else map_cases(a.preset)
     unknown = [n for n in names if n not in CASES]
     if unknown:
         ap.error("unknown case(s) %s; known: %s"

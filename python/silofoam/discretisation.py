@@ -40,9 +40,10 @@ def _row(q, q0, dq0):
 MEASURED = {
     # the courant scheme (session 10): graded 16, 32 and 48 orifice cells,
     # dt by maxCo 0.5 up to 0.025, t = 0 ... 16 from rest, fit t >= 8
+    # (benchmarks/accuracy_per_second.py, docs/accuracy-per-second.md)
     (2, "fast"): _row(59.76, Q0_TWO, DQ0_TWO),
-    (2, "courant32"): _row(60.88, Q0_TWO, DQ0_TWO),
-    (2, "accurate"): _row(61.30, Q0_TWO, DQ0_TWO),
+    (2, "courant32"): _row(60.52, Q0_TWO, DQ0_TWO),
+    (2, "accurate"): _row(60.69, Q0_TWO, DQ0_TWO),
     (2, "converged8"): _row(58.00, Q0_TWO, DQ0_TWO),
     (2, "converged16"): _row(59.34, Q0_TWO, DQ0_TWO),
     (2, "coarse"): _row(43.63, Q0_TWO, DQ0_TWO),

@@ -12,9 +12,10 @@ and in [0, 1] to ALPHA_TOL at the end, and the mass balance closed to
 Two fixed steps must instead be stopped by the guard, with a message that
 names the field, the cell and its location and the time, and write no time
 directory: the absurd Delta t = 5 (|U| beyond 10 free-fall speeds after
-step 1) and, on the standard silo, Delta t = 0.05 (viscous number about
-100: the Courant number goes 0.25, 0.48, 4.1, 5.7, then above 10 at step
-13).  The rest of the map (17 cases on the standard silo to t = 8, about
+step 1; with the fast preset's courant scheme within the first step's
+outer iterations) and, on the standard silo, Delta t = 0.05 (viscous
+number about 100: the Courant number goes 0.25, 0.48, 4.1, 5.7, then
+above 10 at step 13).  The rest of the map (17 cases on the standard silo to t = 8, about
 45 minutes serial) is a benchmark, not a test.
 """
 
@@ -56,6 +57,9 @@ def test_extreme_runs_stay_bounded(name):
 
 @pytest.mark.parametrize("name,preset,field", [
     ("fixed_dt_5", "coarse", "U"),            # |U| beyond free fall, step 1
+    # the courant scheme: within the first step's outer iterations (before
+    # the per-iteration check, a floating-point exception in the second)
+    ("fixed_dt_5", "fast", "U"),
     ("fixed_dt_0.05", "standard", "phi"),     # Courant number, step 13
 ])
 def test_unstable_fixed_step_is_stopped(name, preset, field):

@@ -258,6 +258,15 @@ int main(int argc, char *argv[])
             {
                 turbulence->correct();
             }
+
+            // Converged steps: a step diverging within its outer iterations
+            // is stopped here, before the next iteration divides by its
+            // fields (measured: alpha of 3e5 and a floating-point exception
+            // at a fixed deltaT of 5 without this check)
+            if (outerMonitor.active())
+            {
+                guard.check(U, phi, p_rgh, alpha1);
+            }
         }
 
         outerMonitor.endStep(pimple);
