@@ -1,5 +1,5 @@
 """The stability map's cases (benchmarks/stability_map.py) can be set up at
-both presets: every edit of a tutorial dictionary matches exactly once,
+every preset (coarse, standard and the graded fast): every edit of a tutorial dictionary matches exactly once,
 silomesh accepts the geometry, and the extreme orifice widths are 2 cells
 and about 80 % of the silo.  A tutorial change that breaks a map case
 fails here instead of in a two-hour benchmark."""
@@ -20,18 +20,27 @@ def entry(case, rel, key):
 
 
 # the map's presets (its --smoke silo is checked by test_benchmarks_smoke)
-@pytest.mark.parametrize("preset", sorted(set(stability_map.PRESETS)
-                                          - {"smoke"}))
-@pytest.mark.parametrize("name", list(stability_map.CASES))
+PRESET_CASES = [(preset, name)
+                for preset in sorted(set(stability_map.PRESETS) - {"smoke"})
+                for name in stability_map.map_cases(preset)]
+
+
+@pytest.mark.parametrize("preset,name", PRESET_CASES)
 def test_case_sets_up(name, preset):
     case = os.path.join(WORK, "test_stability_map", preset, name)
     stability_map.prepare_case(name, preset, case)
     cells = stability_map.PRESETS[preset][2]
     with open(os.path.join(case, "log.silomesh")) as f:
         summary = f.read()
-    assert "%d x" % cells in summary
     assert float(entry(case, "system/controlDict", "endTime")) == \
         stability_map.CASES[name][2]
+    if cells is None:           # graded: 16 cells across each orifice
+        assert "(16 cells)" in summary and "graded" in summary, summary
+        if name == "W_2.34d":
+            assert float(entry(case, "system/siloDict",
+                               "orificeWidth")) == 2.34375
+        return
+    assert "%d x" % cells in summary
     if name.startswith("W_"):
         w = float(entry(case, "system/siloDict", "orificeWidth"))
         n = w / (stability_map.SILO_WIDTH / cells)
@@ -40,3 +49,15 @@ def test_case_sets_up(name, preset):
             assert round(n) == 2
         else:
             assert 0.78 <= w / stability_map.SILO_WIDTH <= 0.81
+
+
+def test_each_map_has_its_own_cases():
+    """The uniform maps keep the cell-count and viscous-limit cases, the
+    graded map replaces them with its own."""
+    uniform = stability_map.map_cases("coarse")
+    graded = stability_map.map_cases("fast")
+    assert "W_2cells" in uniform and "viscousNo_100" in uniform
+    assert "W_2.34d" not in uniform and "maxDeltaT_0.1" not in uniform
+    assert "W_2.34d" in graded and "maxDeltaT_0.1" in graded
+    assert "W_2cells" not in graded and "W_79pct" not in graded
+    assert len(uniform) == len(graded) + 1 == 17
