@@ -65,8 +65,8 @@ A preset fixes the mesh, the time stepping and the face viscosity (its
 ``system/presetNumerics`` (included by constant/granularProperties).
 With ``cellsAcross`` or explicit graded entries the optional ``scheme``
 entry picks viscousLimit (default: the standard preset's controls),
-converged (the converged8 preset's) or courant (the fast preset's).  Measured Q-hat
-and wall time of each preset: tutorials/silo/README.md.
+converged (the converged8 preset's) or courant (the fast preset's).
+Measured Q-hat and wall time of each preset: tutorials/silo/README.md.
 
 Run as ``python3 -m silofoam.silomesh CASE`` (the tutorials' Allrun does);
 ``--mesh`` also runs the mesh utilities (the sweeps use it).

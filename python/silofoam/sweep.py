@@ -2,7 +2,8 @@
 
     python3 -m silofoam.sweep beverloo  [--values 4.6875,9.375,...] ...
     python3 -m silofoam.sweep dip       [--values 0,4.6875,...] --friction medium
-    python3 -m silofoam.sweep hopper    [--values 15,30,45,60] --preset converged8
+    python3 -m silofoam.sweep hopper    [--values 15,30,45,60]
+                                        --preset converged8
 
 Each value becomes a case folder under the sweep directory (default
 run/sweeps/<name>); cases run concurrently, --jobs at a time (default: the

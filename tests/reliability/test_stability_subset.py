@@ -15,8 +15,8 @@ directory: the absurd Delta t = 5 (|U| beyond 10 free-fall speeds after
 step 1; with the fast preset's courant scheme within the first step's
 outer iterations) and, on the standard silo, Delta t = 0.05 (viscous
 number about 100: the Courant number goes 0.25, 0.48, 4.1, 5.7, then
-above 10 at step 13).  The rest of the map (17 cases on the standard silo to t = 8, about
-45 minutes serial) is a benchmark, not a test.
+above 10 at step 13).  The rest of the map (17 cases on the standard silo
+to t = 8, about 45 minutes serial) is a benchmark, not a test.
 """
 
 import os

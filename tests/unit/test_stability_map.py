@@ -1,7 +1,8 @@
 """The stability map's cases (benchmarks/stability_map.py) can be set up at
-every preset (coarse, standard and the graded fast): every edit of a tutorial dictionary matches exactly once,
-silomesh accepts the geometry, and the extreme orifice widths are 2 cells
-and about 80 % of the silo.  A tutorial change that breaks a map case
+every preset (coarse, standard and the graded fast): every edit of a
+tutorial dictionary matches exactly once, silomesh accepts the geometry,
+and the extreme orifice widths are 2 cells and about 80 % of the silo
+(the graded map: 2.34 d).  A tutorial change that breaks a map case
 fails here instead of in a two-hour benchmark."""
 
 import os
