@@ -71,9 +71,9 @@ DILATANCY = lambda g: [("constant/granularProperties",  # noqa: E731
                         r"(?ms)^(dilatancy\s*\{\s*)type\s+none;",
                         r"\g<1>type linear; phiMax 0.6; phiMin 0.2; "
                         "phiG %r; relaxation 5;" % g)]
-WIDTH_CELLS = lambda n: lambda N: [  # noqa: E731
-    ("system/siloDict", r"(?m)^(orificeWidth\s+)[^;]+;",
-     r"\g<1>%r;" % (n * SILO_WIDTH / N))]
+WIDTH = lambda w: [("system/siloDict",  # noqa: E731
+                    r"(?m)^(orificeWidth\s+)[^;]+;", r"\g<1>%r;" % w)]
+WIDTH_CELLS = lambda n: lambda N: WIDTH(n * SILO_WIDTH / N)  # noqa: E731
 ETA = lambda e: [("constant/transportProperties",  # noqa: E731
                   r"(?m)^(\s+etaMax\s+)[^;]+;", r"\g<1>%r;" % e)]
 CONTROL = lambda k, v: [("system/presetControls",  # noqa: E731
@@ -121,8 +121,7 @@ CASES = {
     # "Session 10"); the 80 % opening needs orifice cells larger than the
     # bulk cells, which silomesh refuses
     "W_2.34d": ("orifice width (single)", "singleOrifice", 8,
-                [("system/siloDict", r"(?m)^(orificeWidth\s+)[^;]+;",
-                  r"\g<1>2.34375;")]),
+                WIDTH(2.34375)),
     "maxDeltaT_0.1": ("time step", "twoOrifice", 8,
                       CONTROL("maxDeltaT", 0.1)),
 }

@@ -30,6 +30,7 @@ import pytest
 from conftest import MEDIUM
 from foamcase import block_box, read_internal_scalar, read_internal_vector
 from foamcase import run, write_dict
+from silofoam import silomesh
 from solvercase import control, fill_fields, write_common
 
 TAN_THETA = 0.8
@@ -48,12 +49,10 @@ def bagnold(y, c=MEDIUM, tan=TAN_THETA, h=H_GRAIN):
     return u, p
 
 
-#: The courant scheme's coupling and numerics (silomesh.SCHEMES["courant"]):
+#: The courant scheme's coupling and numerics, as the presets write them:
 #: converged steps without the time-derivative flux correction
-COURANT_PIMPLE = {"consistent": "yes", "nOuterCorrectors": 4,
-                  "nCorrectors": 1}
-COURANT_NUMERICS = {"transposeStabilisation": 1, "transposeAtWalls": "zero",
-                    "ddtFluxCorrection": "none"}
+COURANT_PIMPLE = dict(silomesh.SCHEMES["courant"]["solution"])
+COURANT_NUMERICS = dict(silomesh.SCHEMES["courant"]["numerics"])
 
 
 def make_bagnold_case(path, face_viscosity="linear", scheme="viscousLimit"):
@@ -82,6 +81,7 @@ def make_bagnold_case(path, face_viscosity="linear", scheme="viscousLimit"):
     pimple = {"pRefPoint": "(5 %r 0.5)" % (H_DOMAIN - 0.1), "pRefValue": 0}
     if scheme == "courant":
         granular.update(COURANT_NUMERICS)
+        granular["faceViscosity"] = face_viscosity
         pimple.update(COURANT_PIMPLE)
     write_common(path, g, granular=granular, pimple_extra=pimple)
     wall = {"type": "noSlip"}
