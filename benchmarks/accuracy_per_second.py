@@ -5,10 +5,13 @@
     benchmarks/accuracy_per_second.py table
     benchmarks/accuracy_per_second.py run|table --smoke
 
-run: every configuration of CONFIGS that has no result.json yet, serial,
+run: every configuration of CONFIGS that has no result yet, serial,
 from an empty case: silomesh, blockMesh, setFields, granularInterFoam and
 siloFlowRate, all inside the timed wall time (benchmarks/_work/
-accuracy_per_second/<silo>/<name>).
+accuracy_per_second/<silo>/<name>).  Each result is kept in
+benchmarks/results/accuracy_per_second.json (tracked, with the session
+that measured it), so the table is rebuilt without rerunning; delete an
+entry there to measure it again.
 table: collects Q_hat, wall time, steps and cells, the error against the
 grid limit Q0 of python/silofoam/discretisation.py (Richardson over the
 uniform levels and the graded 16-cell level, docs/accuracy.md), marks the
@@ -22,7 +25,8 @@ fixed dt (SIMPLEC, 4 outer iterations, both-sides diffusion, harmonic face
 viscosity; presets converged8 and converged16), and with the courant
 scheme (the same with the zero wall traction of the transpose term, no
 time-derivative flux correction and dt by maxCo up to 0.025; presets
-fast, courant32 and accurate; docs/numerics.md "Session 10").
+fast, courant32 and courant48; accurate is courant32 with 8 outer
+iterations; docs/numerics.md "Session 10" and "Session 11").
 
 --smoke: one graded case of 4 orifice cells to t = 1 (fit over
 t >= 0.5) in benchmarks/_work/smoke_accuracy_per_second, table there.
@@ -40,8 +44,13 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORK = os.path.join(ROOT, "benchmarks", "_work", "accuracy_per_second")
+RESULTS = os.path.join(ROOT, "benchmarks", "results",
+                       "accuracy_per_second.json")
 OUT = os.path.join(ROOT, "docs")
 END, SKIP = 16.0, 8.0
+#: the development session a new result is recorded under (the table shows
+#: it: wall times from different sessions had different machine loads)
+SESSION = 11
 
 GRADED = "bulkCellSize 3.125;\nrefinementMargin 9.375;\nexpansionRatio 1.15;\n"
 
@@ -64,7 +73,9 @@ CONFIGS = {
     "courant24": ("orificeCells 24;\n" + GRADED + "scheme courant;\n",
                   "courant n = 24"),
     "courant32": ("preset courant32;\n", "courant n = 32 (preset courant32)"),
-    "accurate": ("preset accurate;\n", "courant n = 48 (preset accurate)"),
+    "courant48": ("preset courant48;\n", "courant n = 48 (preset courant48)"),
+    "accurate": ("preset accurate;\n",
+                 "courant n = 32, 8 outer iterations (preset accurate)"),
 }
 #: run by default (fine takes half an hour: --only fine)
 DEFAULT = [k for k in CONFIGS if k != "fine"]
@@ -122,17 +133,30 @@ def run_case(case, orifices, name):
                           open(os.path.join(case, "log.blockMesh")).read())
                 .group(1))
     result = {"name": name, "orifices": orifices, "Q_hat": fr["Q_hat"],
+              "session": SESSION,
               "steady": fr["steady"], "wall_s": round(wall, 1),
               "steps": len(re.findall(r"(?m)^Time = ", log)),
               "cells": cells}
-    with open(os.path.join(case, "result.json"), "w") as f:
-        json.dump(result, f, indent=1)
+    results = load()
+    results["%s/%s" % (SILOS[orifices], name)] = result
+    os.makedirs(os.path.dirname(RESULTS), exist_ok=True)
+    with open(RESULTS, "w") as f:
+        json.dump(results, f, indent=1, sort_keys=True)
+        f.write("\n")
     return result
 
 
+def load():
+    """The kept results, by '<silo>/<name>'."""
+    if not os.path.isfile(RESULTS):
+        return {}
+    with open(RESULTS) as f:
+        return json.load(f)
+
+
 def run(args):
-    if args.smoke:                      # a smoke run keeps nothing of before
-        shutil.rmtree(os.path.join(WORK, SILOS[2]), ignore_errors=True)
+    if args.smoke and os.path.isfile(RESULTS):  # a smoke run keeps nothing
+        os.remove(RESULTS)
     names = args.only.split(",") if args.only else DEFAULT
     for n in names:
         if n not in CONFIGS:
@@ -142,7 +166,7 @@ def run(args):
     for orifices in args.orifices:
         for name in names:
             case = os.path.join(WORK, SILOS[orifices], name)
-            if os.path.isfile(os.path.join(case, "result.json")):
+            if "%s/%s" % (SILOS[orifices], name) in load():
                 print("kept %s/%s" % (SILOS[orifices], name))
                 continue
             r = run_case(case, orifices, name)
@@ -153,14 +177,9 @@ def run(args):
 
 
 def collect():
-    rows = []
-    for silo in SILOS.values():
-        for name in CONFIGS:
-            path = os.path.join(WORK, silo, name, "result.json")
-            if os.path.isfile(path):
-                with open(path) as f:
-                    rows.append(json.load(f))
-    return rows
+    kept = load()
+    return [kept["%s/%s" % (silo, name)] for silo in SILOS.values()
+            for name in CONFIGS if "%s/%s" % (silo, name) in kept]
 
 
 def front(rows):
@@ -183,7 +202,10 @@ def table(args):
              "Serial, t = 0 … %g from rest, Q̂ over t ≥ %g; wall time from "
              "the empty case to the number (mesh, fill, run, fit). Error "
              "against the grid limit Q₀ (docs/accuracy.md). **Bold**: on "
-             "the front (no other point is both faster and more accurate)."
+             "the front (no other point is both faster and more accurate). "
+             "Session: the development session that measured the row; the "
+             "machine's load differed between sessions (about 1.4× in the "
+             "fast preset's time), so compare wall times within a session."
              % (END, SKIP), ""]
     summary = {}
     for orifices, silo in SILOS.items():
@@ -195,15 +217,16 @@ def table(args):
             r["error"] = abs(r["Q_hat"] / Q0 - 1)
         best = front(mine)
         lines += ["## %s (Q₀ = %.1f ± %.1f)" % (silo, Q0, dQ0), "",
-                  "| configuration | cells | steps | Q̂ | error | wall s |",
-                  "|---|---|---|---|---|---|"]
+                  "| configuration | cells | steps | Q̂ | error | wall s "
+                  "| session |", "|---|---|---|---|---|---|---|"]
         for r in sorted(mine, key=lambda r: r["wall_s"]):
             label = CONFIGS[r["name"]][1]
             if r["name"] in best:
                 label = "**%s**" % label
-            lines.append("| %s | %d | %d | %.2f | %.1f %% | %.0f |"
+            lines.append("| %s | %d | %d | %.2f | %.1f %% | %.0f | %s |"
                          % (label, r["cells"], r["steps"], r["Q_hat"],
-                            100 * r["error"], r["wall_s"]))
+                            100 * r["error"], r["wall_s"],
+                            r.get("session", "")))
         lines.append("")
         summary[silo] = mine
     with open(os.path.join(OUT, "accuracy-per-second.md"), "w") as f:
@@ -221,7 +244,7 @@ def plot(summary):
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     for silo, mine in summary.items():
         for family, marker in (("uniform", "s"), ("graded", "o"),
-                               ("converged", "^")):
+                               ("converged", "^"), ("courant", "D")):
             pts = [r for r in mine
                    if CONFIGS[r["name"]][1].startswith(family)]
             if pts:
@@ -244,10 +267,11 @@ def plot(summary):
 
 def smoke():
     """A tiny graded case of its own (--smoke)."""
-    global WORK, OUT, END, SKIP
+    global WORK, OUT, END, SKIP, RESULTS
     WORK = os.path.join(ROOT, "benchmarks", "_work",
                         "smoke_accuracy_per_second")
     OUT = WORK
+    RESULTS = os.path.join(WORK, "results.json")
     os.makedirs(OUT, exist_ok=True)
     END, SKIP = 1.0, 0.5
     CONFIGS.clear()

@@ -20,11 +20,13 @@ def edit(case, rel, pattern, repl):
 
 
 def silo_case(group, name, tutorial="twoOrifice", cells=None, preset=None,
-              control=None, friction=None, model=None, transport=None):
+              control=None, friction=None, model=None, transport=None,
+              scheme=None):
     """A fresh copy of a silo tutorial under tests/_work/group/name, meshed
     and filled (not run).
 
-    cells or preset: the resolution; control: controlDict entries to set;
+    cells or preset: the resolution (scheme: the time stepping with
+    cells, silomesh.SCHEMES); control: controlDict entries to set;
     friction: HeleShaw F; model: grain transportModel; transport:
     {coefficient: value} set in the coefficient dictionaries."""
     case = os.path.join(WORK, group, name)
@@ -32,7 +34,8 @@ def silo_case(group, name, tutorial="twoOrifice", cells=None, preset=None,
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", tutorial), case)
     if cells is not None:
         edit(case, "system/siloDict", r"(?m)^preset\s+\w+;",
-             "cellsAcross %d;" % cells)
+             "cellsAcross %d;" % cells
+             + ("\nscheme %s;" % scheme if scheme else ""))
     elif preset is not None:
         edit(case, "system/siloDict", r"(?m)^preset\s+\w+;",
              "preset %s;" % preset)

@@ -38,12 +38,14 @@ def _row(q, q0, dq0):
 #: (orifices, preset): (Q_hat of the preset, relative error, grid limit Q0,
 #: its uncertainty)
 MEASURED = {
-    # the courant scheme (session 10): graded 16, 32 and 48 orifice cells,
-    # dt by maxCo 0.5 up to 0.025, t = 0 ... 16 from rest, fit t >= 8
+    # the courant scheme (sessions 10 and 11): graded 16, 32 and 48
+    # orifice cells, dt by maxCo 0.5 up to 0.025, t = 0 ... 16 from rest,
+    # fit t >= 8; accurate is courant32 with 8 outer iterations
     # (benchmarks/accuracy_per_second.py, docs/accuracy-per-second.md)
     (2, "fast"): _row(59.76, Q0_TWO, DQ0_TWO),
     (2, "courant32"): _row(60.52, Q0_TWO, DQ0_TWO),
-    (2, "accurate"): _row(60.69, Q0_TWO, DQ0_TWO),
+    (2, "accurate"): _row(61.13, Q0_TWO, DQ0_TWO),
+    (2, "courant48"): _row(60.69, Q0_TWO, DQ0_TWO),
     (2, "converged8"): _row(58.00, Q0_TWO, DQ0_TWO),
     (2, "converged16"): _row(59.34, Q0_TWO, DQ0_TWO),
     (2, "coarse"): _row(43.63, Q0_TWO, DQ0_TWO),
@@ -53,7 +55,8 @@ MEASURED = {
     (2, "graded16"): _row(53.49, Q0_TWO, DQ0_TWO),
     (1, "fast"): _row(31.14, Q0_ONE, DQ0_ONE),
     (1, "courant32"): _row(31.83, Q0_ONE, DQ0_ONE),
-    (1, "accurate"): _row(32.03, Q0_ONE, DQ0_ONE),
+    (1, "accurate"): _row(31.78, Q0_ONE, DQ0_ONE),
+    (1, "courant48"): _row(32.03, Q0_ONE, DQ0_ONE),
     (1, "converged8"): _row(29.83, Q0_ONE, DQ0_ONE),
     (1, "converged16"): _row(31.09, Q0_ONE, DQ0_ONE),
     (1, "coarse"): _row(21.74, Q0_ONE, DQ0_ONE),
@@ -109,11 +112,11 @@ def _why_not(case):
     except (OSError, FoamDictError) as err:
         return str(err)
     # the preset's scheme, as silomesh writes it: nothing overridden
-    scheme = silomesh.SCHEMES[silomesh.PRESETS[silo["preset"]]["scheme"]]
-    for k, v in scheme["numerics"]:
+    preset = silomesh.PRESETS[silo["preset"]]
+    for k, v in silomesh.SCHEMES[preset["scheme"]]["numerics"]:
         if str(gp.get(k, {"faceViscosity": "linear"}.get(k, 0))) != str(v):
             return "%s = %s, not the preset's %s" % (k, gp.get(k), v)
-    for k, v in scheme["solution"]:
+    for k, v in silomesh.solution_entries(preset):
         if str(pimple.get(k, {"consistent": "no"}.get(k))) != str(v):
             return "time stepping other than the preset's (PIMPLE %s = %s, " \
                 "not %s)" % (k, pimple.get(k), v)

@@ -94,8 +94,8 @@ KEYS = {
     "refinementMargin": "graded mesh: width of the fine region beyond the "
                         "openings and above the floor (d)",
     "expansionRatio": "graded mesh: largest size ratio of neighbour cells",
-    "preset": "fast, courant32, accurate, converged8, converged16, coarse, "
-              "standard, fine, graded8 or graded16 "
+    "preset": "fast, courant32, accurate, courant48, converged8, "
+              "converged16, coarse, standard, fine, graded8 or graded16 "
               "(sets the mesh, the time stepping and the face viscosity)",
     "geometry": "planar (default; a slab of thickness d) or axisymmetric "
                 "(a cylinder on a wedge mesh)",
@@ -112,9 +112,11 @@ GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
 
 #: Resolution presets: the mesh, the scheme and the time-step controls
 #: (docs/numerics.md, docs/accuracy.md).  fast, courant32 and accurate
-#: (graded, 16, 32 and 48 cells across an orifice, courant scheme) are the
-#: ones to use; their measured errors and wall times are in
-#: discretisation.MEASURED and tutorials/silo/README.md.  converged8 and
+#: (graded, 16, 32 and 32 cells across an orifice, courant scheme;
+#: accurate with 8 outer iterations per step instead of 4) are the ones to
+#: use; their measured errors and wall times are in
+#: discretisation.MEASURED and tutorials/silo/README.md.  courant48 (the
+#: accurate of session 10: 48 cells, 4 outer iterations), converged8 and
 #: converged16 (the fast and accurate presets of sessions 7 to 9: the
 #: converged scheme at a fixed dt) and the viscous-limit presets stay
 #: selectable for comparison; the axisymmetric tutorials and their
@@ -166,7 +168,9 @@ _COURANT = dict(scheme="courant", maxCo=0.5, maxDeltaT=0.025)
 PRESETS = {
     "fast": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=16)),
     "courant32": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=32)),
-    "accurate": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=48)),
+    "accurate": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=32),
+                     nOuterCorrectors=8),
+    "courant48": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=48)),
     "converged8": dict(_CONVERGED,
                        graded=dict(GRADED_PRESET, orificeCells=8),
                        maxDeltaT=0.0125),
@@ -928,12 +932,19 @@ def _entries(pairs):
     return "".join("%-15s %s;\n" % (k, v) for k, v in pairs)
 
 
+def solution_entries(controls):
+    """The PIMPLE entries of a preset: its scheme's, with the preset's own
+    nOuterCorrectors where it sets one (accurate)."""
+    return [(k, controls.get(k, v) if k == "nOuterCorrectors" else v)
+            for k, v in SCHEMES[controls["scheme"]]["solution"]]
+
+
 def preset_solution(controls):
     """Text of system/presetSolution (included in fvSolution's PIMPLE)."""
     return (HEADER % "presetSolution"
             + "// preset %s, scheme %s\n" % (controls["preset"],
                                              controls["scheme"])
-            + _entries(SCHEMES[controls["scheme"]]["solution"]))
+            + _entries(solution_entries(controls)))
 
 
 #: What the conical hopper's meshes add to the preset's numerics: the

@@ -1,8 +1,9 @@
 """Every benchmark still runs (issue P): each script in benchmarks/ has a
 --smoke mode (the smallest mesh, a few steps, its own folder under
-benchmarks/_work, nothing in docs/) and must finish it with exit 0 and
-its usual result line.  A script added without a smoke mode, or broken by
-a change to the tutorials, siloDict or the solver, fails here.
+benchmarks/_work, nothing in docs/ or benchmarks/results/) and must
+finish it with exit 0 and its usual result line.  A script added without
+a smoke mode, or broken by a change to the tutorials, siloDict or the
+solver, fails here.
 """
 
 import os
@@ -19,6 +20,7 @@ BENCH = os.path.join(ROOT, "benchmarks")
 EXPECT = {
     "accuracy_study.py": "| 64 | 2.344 |",
     "accuracy_per_second.py": "| **graded n = 4, PISO** |",
+    "converged_steps.py": "| courant32 | 32 | maxCo 0.5, maxDeltaT 0.025 |",
     "cost_extensions.sh": "all ",
     "cost_muI.py": "ratio granularInterFoam/interFoam:",
     "full_drain.sh": "full drain: PASS",
@@ -41,7 +43,8 @@ def smoke(script):
     path = os.path.join(BENCH, script)
     if script.endswith(".py"):
         cmd = [sys.executable, path]
-        if script in ("accuracy_study.py", "accuracy_per_second.py"):
+        if script in ("accuracy_study.py", "accuracy_per_second.py",
+                      "converged_steps.py"):
             # run, then table
             out = ""
             for mode in ("run", "table"):
@@ -59,13 +62,21 @@ def smoke(script):
     return r.stdout
 
 
+def _stamps():
+    """Modification times of docs/ and benchmarks/results/ (tracked)."""
+    stamps = {}
+    for d in (os.path.join(ROOT, "docs"), os.path.join(BENCH, "results")):
+        if os.path.isdir(d):
+            stamps.update({os.path.join(d, f): os.stat(os.path.join(d, f))
+                           .st_mtime_ns for f in os.listdir(d)
+                           if os.path.isfile(os.path.join(d, f))})
+    return stamps
+
+
 @pytest.mark.parametrize("script", SCRIPTS)
 def test_smoke(script):
-    docs = os.path.join(ROOT, "docs")
-    before = {f: os.stat(os.path.join(docs, f)).st_mtime_ns
-              for f in os.listdir(docs) if os.path.isfile(os.path.join(docs, f))}
+    before = _stamps()
     out = smoke(script)
     assert EXPECT[script] in out, out[-3000:]
-    after = {f: os.stat(os.path.join(docs, f)).st_mtime_ns
-             for f in os.listdir(docs) if os.path.isfile(os.path.join(docs, f))}
-    assert before == after, "a smoke run wrote into docs/"
+    assert before == _stamps(), \
+        "a smoke run wrote into docs/ or benchmarks/results/"

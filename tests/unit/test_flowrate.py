@@ -118,6 +118,37 @@ def test_measured_error_of_the_tutorials(tmp_path, name, orifices):
     assert err["source"] == "docs/accuracy.md"
 
 
+@pytest.mark.parametrize("n_outer,measured", [(None, True), (4, False)])
+def test_accurate_preset_is_measured_with_its_outer_iterations(
+        tmp_path, n_outer, measured):
+    """accurate is courant32's mesh and scheme with 8 outer iterations:
+    measured as written, not measured with the scheme's 4 forced back."""
+    from silofoam import discretisation, silomesh
+    case = tutorial_copy(tmp_path)
+    path = os.path.join(case, "system", "siloDict")
+    with open(path) as f:
+        s = f.read()
+    with open(path, "w") as f:
+        f.write(s.replace("preset          %s;" % TUTORIAL_PRESET,
+                          "preset accurate;"))
+    silomesh.write_case_dicts(case)
+    if n_outer:
+        path = os.path.join(case, "system", "presetSolution")
+        with open(path) as f:
+            s = f.read()
+        assert "nOuterCorrectors 8;" in s
+        with open(path, "w") as f:
+            f.write(s.replace("nOuterCorrectors 8;",
+                              "nOuterCorrectors %d;" % n_outer))
+    err = discretisation.measured_error(case)
+    if measured:
+        assert err["preset"] == "accurate"
+        assert err["relative"] == discretisation.MEASURED[(2, "accurate")][1]
+    else:
+        assert err["relative"] is None
+        assert "nOuterCorrectors = 4" in err["note"], err["note"]
+
+
 @pytest.mark.parametrize("file,old,new,why", [
     ("system/siloDict", "separation      18.75;", "separation      9.375;",
      "separation = 9.375"),

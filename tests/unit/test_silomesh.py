@@ -207,16 +207,17 @@ def test_bad_scheme_is_refused(case_dir, lines, text):
     test_graded_dict_combinations_are_refused(case_dir, lines, text)
 
 
-@pytest.mark.parametrize("lines,scheme", [
-    ("preset converged8;\n", "converged"),
-    ("preset fast;\n", "courant"),
-    ("preset standard;\n", "viscousLimit"),
-    ("cellsAcross 128;\nscheme converged;\n", "converged"),
-    ("cellsAcross 128;\n", "viscousLimit"),
-    ("preset accurate;\n", "courant"),
-    ("cellsAcross 128;\nscheme courant;\n", "courant"),
+@pytest.mark.parametrize("lines,scheme,n_outer", [
+    ("preset converged8;\n", "converged", 4),
+    ("preset fast;\n", "courant", 4),
+    ("preset standard;\n", "viscousLimit", 1),
+    ("cellsAcross 128;\nscheme converged;\n", "converged", 4),
+    ("cellsAcross 128;\n", "viscousLimit", 1),
+    ("preset courant48;\n", "courant", 4),
+    ("preset accurate;\n", "courant", 8),
+    ("cellsAcross 128;\nscheme courant;\n", "courant", 4),
 ])
-def test_scheme_files(case_dir, lines, scheme):
+def test_scheme_files(case_dir, lines, scheme, n_outer):
     """silomesh writes the preset's (or the explicit scheme's) controls,
     PIMPLE entries and numerics; the tutorials' dictionaries read them
     through #include (foamdict follows it as OpenFOAM does)."""
@@ -235,8 +236,7 @@ def test_scheme_files(case_dir, lines, scheme):
             assert ctrl["maxDeltaT"] == 0.025
         else:
             assert ctrl["maxDeltaT"] <= 0.0125
-        assert pimple["nOuterCorrectors"] == 4 and \
-            pimple["consistent"] == "yes" and pimple["nCorrectors"] == 1
+        assert pimple["consistent"] == "yes" and pimple["nCorrectors"] == 1
         assert gp["faceViscosity"] == "harmonic"
         assert gp["transposeStabilisation"] == 1
         assert gp.get("transposeAtWalls", "cellGradient") == (
@@ -245,9 +245,10 @@ def test_scheme_files(case_dir, lines, scheme):
             "none" if scheme == "courant" else "standard")
     else:
         assert ctrl["maxViscousNo"] == 5 and ctrl["maxDeltaT"] == 0.05
-        assert pimple["nOuterCorrectors"] == 1 and pimple["nCorrectors"] == 3
+        assert pimple["nCorrectors"] == 3
         assert "consistent" not in pimple
         assert gp["faceViscosity"] == "linear"
         assert gp["transposeStabilisation"] == 0
+    assert pimple["nOuterCorrectors"] == n_outer
     assert pimple["nNonOrthogonalCorrectors"] == 0
     assert gp["dilatancy"] == {"type": "none"}
