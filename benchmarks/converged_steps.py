@@ -36,7 +36,7 @@ import shutil
 import subprocess
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor, as_completed
 
 import numpy as np
 
@@ -109,7 +109,16 @@ def run_case(name):
     _run(["blockMesh"], case, "log.blockMesh")
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
     _run(["setFields"], case, "log.setFields")
-    _run(["granularInterFoam"], case, "log.granularInterFoam")
+    try:
+        _run(["granularInterFoam"], case, "log.granularInterFoam")
+    except RuntimeError:
+        log = open(os.path.join(case, "log.granularInterFoam")).read()
+        m = re.search(r"Numerical trouble at time (\S+)", log)
+        return {"name": name, "N": n, "scheme": scheme,
+                "maxViscousNo": visc, "failed": (
+                    "stopped by the guard at t = %.2f" % float(m.group(1))
+                    if m else "granularInterFoam failed"),
+                "wall_s": round(time.monotonic() - start, 1)}
     _run(["siloFlowRate", ".", "--skip", "%g" % SKIP], case,
          "log.siloFlowRate")
     wall = time.monotonic() - start
@@ -157,25 +166,32 @@ def run(args):
     # the longest first, so that two lanes finish together
     todo.sort(key=lambda n: -CONFIGS[n][0] ** 3 / (CONFIGS[n][2] or 20))
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for r in pool.map(run_case, todo):
-            results = load()            # the other lane may have saved
+        for done in as_completed([pool.submit(run_case, n) for n in todo]):
+            r = done.result()
+            results = load()
             results[r["name"]] = dict(r, jobs=args.jobs)
             save(results)
+            if "failed" in r:
+                print("%s: %s" % (r["name"], r["failed"]), flush=True)
+                continue
             print("%s: Q_hat %.3f, %.0f s, %d steps, %.1f outer/step"
                   % (r["name"], r["Q_hat"], r["wall_s"], r["steps"],
                      r["outer_per_step"]), flush=True)
     return 0
 
 
-def dt_limit(rows):
-    """Q_hat at dt -> 0, first order in dt (dt ~ maxViscousNo): a least
-    squares line through (maxViscousNo, Q_hat), and its intercept."""
-    x = np.array([r["maxViscousNo"] for r in rows], float)
-    y = np.array([r["Q_hat"] for r in rows], float)
-    if len(x) < 2:
-        return None
-    slope, icpt = np.polyfit(x, y, 1)
-    return icpt
+def dt_limit(rows, order=None):
+    """Q_hat at dt -> 0 from runs at maxViscousNo v, 2v, 4v ... (dt ~ v):
+    with three, Richardson with the observed order; with two, at the given
+    order (1 if None).  Returns (limit, order)."""
+    rows = sorted(rows, key=lambda r: r["maxViscousNo"])
+    q = [r["Q_hat"] for r in rows]
+    if len(q) < 2:
+        return None, None
+    if len(q) >= 3:
+        order = float(np.log2((q[2] - q[1]) / (q[1] - q[0])))
+    order = order or 1.0
+    return q[0] + (q[0] - q[1]) / (2 ** order - 1), order
 
 
 def table(args):
@@ -197,27 +213,41 @@ def table(args):
             continue
         control = ("maxViscousNo %g" % r["maxViscousNo"]
                    if r["maxViscousNo"] else "maxCo 0.5, maxDeltaT 0.025")
+        if "failed" in r:
+            lines.append("| %s | %d | %s | | | %s | %s | |"
+                         % (name, r["N"], control, r["failed"],
+                            "%.0f" % r["wall_s"] if r["wall_s"] else ""))
+            continue
         per = 1000 * r["wall_s"] / (r["steps"] * r["outer_per_step"])
         lines.append("| %s | %d | %s | %d | %.1f | %.2f | %.0f | %.1f |"
                      % (name, r["N"], control, r["steps"],
                         r["outer_per_step"], r["Q_hat"], r["wall_s"], per))
     lines += ["", "## Against the targets", ""]
+    ok = {k: r for k, r in res.items() if "failed" not in r}
+    observed = None                     # the order of the 3-level series
     for n in sorted({c[0] for c in CONFIGS.values()}):
-        old = [res[k] for k, c in CONFIGS.items()
-               if c[0] == n and c[1] == "viscousLimit" and k in res]
-        new = [res[k] for k, c in CONFIGS.items()
-               if c[0] == n and c[1] == "courant" and k in res]
-        q0 = dt_limit(old)
+        old = [ok[k] for k, c in CONFIGS.items()
+               if c[0] == n and c[1] == "viscousLimit" and k in ok]
+        new = [ok[k] for k, c in CONFIGS.items()
+               if c[0] == n and c[1] == "courant" and k in ok]
+        q0, order = dt_limit(old)
         if q0 is None or not new:
             continue
-        lines.append("- N = %d: the viscous-limit scheme's Δt → 0 value "
-                     "%.2f (from maxViscousNo %s); the courant scheme "
-                     "%.2f, **%+.1f %%** (target: within 1 %%)."
-                     % (n, q0, ", ".join("%g" % r["maxViscousNo"]
-                                         for r in old),
-                        new[0]["Q_hat"], 100 * (new[0]["Q_hat"] / q0 - 1)))
-    if STANDARD in res and "courant128" in res:
-        a, b = res["courant128"], res[STANDARD]
+        text = ("- N = %d: the viscous-limit scheme's Δt → 0 value %.2f "
+                "(from maxViscousNo %s, order %.2f in Δt%s); the courant "
+                "scheme %.2f, **%+.2f %%** (target: within 1 %%)"
+                % (n, q0, ", ".join("%g" % r["maxViscousNo"] for r in old),
+                   order, ", observed" if len(old) >= 3 else "",
+                   new[0]["Q_hat"], 100 * (new[0]["Q_hat"] / q0 - 1)))
+        if len(old) >= 3:
+            observed = order
+        elif observed:
+            q1, _ = dt_limit(old, observed)
+            text += "; at the observed order %.2f the limit is %.2f (%+.2f %%)" \
+                % (observed, q1, 100 * (new[0]["Q_hat"] / q1 - 1))
+        lines.append(text + ".")
+    if STANDARD in ok and "courant128" in ok:
+        a, b = ok["courant128"], ok[STANDARD]
         lines.append("- Wall time at N = 128, t = 0 … %g: courant %.0f s "
                      "against the standard preset's %.0f s, **ratio %.2f** "
                      "(target ≤ 1/3)." % (END, a["wall_s"], b["wall_s"],
@@ -227,8 +257,8 @@ def table(args):
         lines.append("- Cost of an outer iteration against an old step at "
                      "N = 128: **%.2f×** (target ≤ 1.3×)."
                      % (per_new / per_old))
-    pts = [(res[k]["N"], res[k]["wall_s"]) for k, c in CONFIGS.items()
-           if c[1] == "courant" and k in res]
+    pts = [(ok[k]["N"], ok[k]["wall_s"]) for k, c in CONFIGS.items()
+           if c[1] == "courant" and k in ok]
     if len(pts) >= 2:
         p = np.polyfit(np.log([x for x, _ in pts]),
                        np.log([w for _, w in pts]), 1)[0]

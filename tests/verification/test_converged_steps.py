@@ -11,6 +11,8 @@ outerIterationMonitor.H, docs/numerics.md "Converged steps").
 - The courant scheme (preset fast) runs the two-orifice silo at a
   viscous number of 130, where the converged scheme's cell-gradient wall
   traction makes the guard stop it.
+- On the coarse uniform silo the courant scheme's flow rate is within 1 %
+  of the viscous-limit scheme's dt -> 0 value (issue I's target).
 """
 
 import os
@@ -123,3 +125,42 @@ def test_courant_scheme_beyond_the_viscous_limit(traction):
     assert code != 0
     m = re.search(r"Numerical trouble at time (\S+)", out)
     assert m and float(m.group(1)) < 1.5
+
+
+#: Issue I's check that the steps are converged: the viscous-limit scheme
+#: (PISO, linear face viscosity) on the coarse uniform silo (N = 96),
+#: t = 0 ... 16 from rest, Q_hat over t >= 8, at maxViscousNo 10, 5 and
+#: 2.5 gives 43.628, 43.910 and 44.003 (benchmarks/converged_steps.py,
+#: session 11): observed order 1.6 in dt, Richardson limit 44.05.  Both
+#: schemes discretise the same time-continuous problem in space, so the
+#: courant scheme at its own dt must land on that limit.
+COARSE_DT_LIMIT = 44.05
+COARSE_TOLERANCE = 0.01                 # issue I's target
+
+
+def test_courant_scheme_reaches_the_dt_limit_on_the_coarse_silo():
+    """The courant scheme on the coarse uniform silo (cellsAcross 96,
+    scheme courant, the linear face viscosity of the viscous-limit scheme
+    so that only the time stepping differs): 652 steps of up to 0.025
+    (viscous number 1800 dt/dx^2 = 18, against 10 for the coarse preset)
+    give Q_hat within 1 % of the viscous-limit scheme's dt -> 0 value
+    (measured 43.997, -0.1 %, in 53 s); mass balance 1e-6."""
+    from silocase import silo_case
+    from silofoam import flowrate
+    case = silo_case("test_converged_steps", "coarse_courant", cells=96,
+                     scheme="courant",
+                     control={"endTime": 16, "writeInterval": 16})
+    with open(os.path.join(case, "system", "presetNumerics"), "a") as f:
+        f.write("faceViscosity   linear;\n")
+    out = run("granularInterFoam", case, log="log.granularInterFoam")[1]
+    assert "faceViscosity linear" in out
+    res, _ = flowrate.analyse(case, ["outletLeft", "outletRight"],
+                              t_skip=8.0)
+    q = res["Q_hat"]
+    print("coarse, courant scheme: Q_hat %.3f against the dt -> 0 value "
+          "%.2f (%+.2f %%)" % (q, COARSE_DT_LIMIT,
+                               100 * (q / COARSE_DT_LIMIT - 1)))
+    assert abs(q / COARSE_DT_LIMIT - 1) <= COARSE_TOLERANCE
+    assert res["mass_balance_rel_error"] < 1e-6
+    steps = len(re.findall(r"(?m)^Time = ", out))
+    assert len(re.findall(r"(?m)^Outer iterations: \d+ of 4", out)) == steps

@@ -34,19 +34,21 @@ import os
 import re
 
 import numpy as np
+import pytest
 
 from conftest import MEDIUM
 from foamcase import block_box, read_internal_scalar, read_internal_vector
 from foamcase import run, write_dict
 from solvercase import control, fill_fields, solution, write_common
 from silofoam import flowrate
-from verification.test_bagnold import H_DOMAIN, H_GRAIN, NY, TAN_THETA
+from verification.test_bagnold import (COURANT_NUMERICS, COURANT_PIMPLE,
+                                       H_DOMAIN, H_GRAIN, NY, TAN_THETA)
 
 PHI_MAX, PHI_MIN, PHI_G = 0.6, 0.2, 0.2
 END = 1200.0
 
 
-def make_open_chute(path, dilatancy, end=END):
+def make_open_chute(path, dilatancy, end=END, scheme="viscousLimit"):
     theta = math.atan(TAN_THETA)
     g = (math.sin(theta), -math.cos(theta), 0.0)
     patches = {
@@ -70,12 +72,16 @@ def make_open_chute(path, dilatancy, end=END):
                      "regionType patch; name atmosphere; writeFields false; "
                      "log false; writeControl timeStep; writeInterval 1; } }"})
     write_dict(os.path.join(path, "system", "controlDict"), ctrl)
-    write_common(path, g, granular={"bodyForceDirection": "(1 0 0)",
-                                    "dilatancy": dilatancy})
+    granular = {"bodyForceDirection": "(1 0 0)", "dilatancy": dilatancy}
+    pimple = {}
+    if scheme == "courant":
+        granular.update(COURANT_NUMERICS)
+        pimple.update(COURANT_PIMPLE)
+    write_common(path, g, granular=granular, pimple_extra=pimple)
     # grain mass is conserved to the tolerance of the implicit alpha
     # predictor: 1e-10 gave a drift of 1e-8 per 100 time units, 1e-15 one
     # of 1e-13 (measured)
-    sol = solution()
+    sol = solution(pimple)
     sol["solvers"]['"alpha.grains.*"']["tolerance"] = 1e-15
     write_dict(os.path.join(path, "system", "fvSolution"), sol)
     cyc = {"type": "cyclic"}
@@ -109,8 +115,9 @@ def grain_volume(path):
     return np.loadtxt(f, comments="#")[:, 1]
 
 
-def test_dilating_chute(case_dir):
-    make_open_chute(case_dir, linear(PHI_G))
+@pytest.mark.parametrize("scheme", ["viscousLimit", "courant"])
+def test_dilating_chute(case_dir, scheme):
+    make_open_chute(case_dir, linear(PHI_G), scheme=scheme)
     run("granularInterFoam", case_dir, log="log.granularInterFoam")
     V = grain_volume(case_dir)
     drift = np.max(np.abs(V - V[0])) / V[0]

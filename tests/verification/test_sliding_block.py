@@ -20,15 +20,22 @@ the flow: u is non-negative and non-increasing and is at rest (< 1e-3 U0)
 by 2 t_stop (the lagged 1/|u| makes the implicit block stop late when
 a dt is not small against u: measured 0.27 U0 left at t_stop, 3e-4 U0 at
 2 t_stop).
+Both run with the viscous-limit scheme's coupling (PISO) and with the
+courant scheme's (SIMPLEC, 4 outer iterations, silomesh.SCHEMES), whose
+outer iterations re-evaluate the lagged 1/|u|: measured, the error at
+t_stop/4000 falls from 1.6e-3 to 7.5e-5 U0, and at t_stop/4 the block
+has 1e-4 U0 left at 1.25 t_stop, against 0.14 U0 with PISO.
 """
 
 import glob
 import os
 
 import numpy as np
+import pytest
 
 from foamcase import block_box, run, write_dict, write_field
 from solvercase import control, write_common
+from silofoam import silomesh
 
 F = 0.5
 P_REF = 100.0
@@ -38,7 +45,12 @@ A = F * P_REF / RHO
 T_STOP = U0 * RHO / (F * P_REF)
 
 
-def make_block(path, dt, end, friction=None):
+#: The courant scheme's coupling and numerics, as the presets write them
+COURANT_PIMPLE = dict(silomesh.SCHEMES["courant"]["solution"])
+COURANT_NUMERICS = dict(silomesh.SCHEMES["courant"]["numerics"])
+
+
+def make_block(path, dt, end, friction=None, scheme="viscousLimit"):
     patches = {
         "left": ("cyclic", ["xmin"], {"neighbourPatch": "right"}),
         "right": ("cyclic", ["xmax"], {"neighbourPatch": "left"}),
@@ -54,11 +66,13 @@ def make_block(path, dt, end, friction=None):
         " fields (U); operation volAverage; regionType all; writeFields "
         "false; log false; writeControl timeStep; writeInterval 1; } }")
     write_dict(os.path.join(path, "system", "controlDict"), ctrl)
-    write_common(path, (0.0, 0.0, 0.0),
-                 granular={"wallFriction": friction or
-                           {"type": "HeleShaw", "F": F}},
-                 pimple_extra={"pRefPoint": "(0.5 0.5 0.5)",
-                               "pRefValue": P_REF})
+    granular = {"wallFriction": friction or {"type": "HeleShaw", "F": F}}
+    pimple = {"pRefPoint": "(0.5 0.5 0.5)", "pRefValue": P_REF}
+    if scheme == "courant":
+        granular.update(COURANT_NUMERICS)
+        pimple.update(COURANT_PIMPLE)
+    write_common(path, (0.0, 0.0, 0.0), granular=granular,
+                 pimple_extra=pimple)
     bc = {n: {"type": "cyclic"} for n in ("left", "right", "bottom", "top")}
     bc["frontAndBack"] = {"type": "empty"}
     write_field(os.path.join(path, "0", "U"), "volVectorField",
@@ -95,9 +109,10 @@ def explicit_update(dt, n):
     return np.array(out)
 
 
-def test_sliding_block_stops_linearly(case_dir):
+@pytest.mark.parametrize("scheme", ["viscousLimit", "courant"])
+def test_sliding_block_stops_linearly(case_dir, scheme):
     dt = T_STOP / 4000
-    make_block(case_dir, dt, 1.5 * T_STOP)
+    make_block(case_dir, dt, 1.5 * T_STOP, scheme=scheme)
     run("granularInterFoam", case_dir, log="log.granularInterFoam")
     t, ux, uy = velocity_history(case_dir)
     exact = np.clip(U0 - A * t, 0, None)
@@ -117,9 +132,10 @@ def test_sliding_block_stops_linearly(case_dir):
     assert np.abs(uy).max() <= 1e-9
 
 
-def test_huge_time_step_never_reverses(case_dir):
+@pytest.mark.parametrize("scheme", ["viscousLimit", "courant"])
+def test_huge_time_step_never_reverses(case_dir, scheme):
     dt = T_STOP / 4
-    make_block(case_dir, dt, 3 * T_STOP)
+    make_block(case_dir, dt, 3 * T_STOP, scheme=scheme)
     run("granularInterFoam", case_dir, log="log.granularInterFoam")
     t, ux, _ = velocity_history(case_dir)
     print("dt = t_stop/4: u =", " ".join("%.3g" % u for u in ux))
