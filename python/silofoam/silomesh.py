@@ -111,9 +111,9 @@ GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
                "expansionRatio")
 
 #: Resolution presets: the mesh, the scheme and the time-step controls
-#: (docs/numerics.md, docs/accuracy.md).  fast, courant32 and accurate
-#: (graded, 16, 32 and 32 cells across an orifice, courant scheme;
-#: accurate with 8 outer iterations per step instead of 4) are the ones to
+#: (docs/numerics.md, docs/accuracy.md).  fast (16 cells across an
+#: orifice), courant32 (32) and accurate (32, with 8 outer iterations per
+#: step instead of 4), all graded with the courant scheme, are the ones to
 #: use; their measured errors and wall times are in
 #: discretisation.MEASURED and tutorials/silo/README.md.  courant48 (the
 #: accurate of session 10: 48 cells, 4 outer iterations), converged8 and

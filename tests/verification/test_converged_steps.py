@@ -31,19 +31,24 @@ CONVERGED = {"consistent": "yes", "nOuterCorrectors": 4,
                                  "nu1": {"tolerance": 1e-2, "relTol": 0}}}
 
 
-@pytest.mark.parametrize("stabilisation,face,flux", [
-    (0, "linear", "standard"), (1, "linear", "standard"),
-    (1, "harmonic", "standard"), (1, "harmonic", "none")])
-def test_column_at_rest_converged_steps(case_dir, stabilisation, face, flux):
+@pytest.mark.parametrize("stabilisation,face,flux,faces", [
+    (0, "linear", "standard", "all"), (1, "linear", "standard", "all"),
+    (1, "harmonic", "standard", "all"), (1, "harmonic", "none", "all"),
+    (1, "harmonic", "none", "bulk")])
+def test_column_at_rest_converged_steps(case_dir, stabilisation, face, flux,
+                                        faces):
     """With and without both-sides diffusion of the transpose term
     (granularProperties transposeStabilisation): it cancels in a
     converged step, so the exact solution is kept; also with the
     harmonic face viscosity of the converged presets, and without the
     time-derivative flux correction of the courant scheme
-    (ddtFluxCorrection none)."""
+    (ddtFluxCorrection none), and with the diffusion on the bulk faces
+    only (transposeStabilisationFaces bulk)."""
     granular, pimple = {"faceViscosity": face}, CONVERGED
     if flux != "standard":
         granular["ddtFluxCorrection"] = flux
+    if faces != "all":
+        granular["transposeStabilisationFaces"] = faces
     if stabilisation:
         # the lagged Laplacian of velocities of 1e-11 keeps U's normalised
         # residual at round-off level 1e-2: the criteria are p_rgh and eta
@@ -164,3 +169,40 @@ def test_courant_scheme_reaches_the_dt_limit_on_the_coarse_silo():
     assert res["mass_balance_rel_error"] < 1e-6
     steps = len(re.findall(r"(?m)^Time = ", out))
     assert len(re.findall(r"(?m)^Outer iterations: \d+ of 4", out)) == steps
+
+
+def test_bulk_stabilisation_keeps_the_air_calm():
+    """transposeStabilisationFaces bulk: the both-sides diffusion only
+    between grain-bulk cells.  On the free surface its coefficient
+    |eta_N - eta_P| is about etaMax, and with 4 outer iterations at
+    dt 0.025 its lag drives the air: the standard silo (N = 128, courant
+    scheme, linear face viscosity) measured a largest air velocity
+    component (alpha < 0.01) of 4.27 sqrt(g d) at t = 4 with all faces,
+    0.40 at dt 0.005, and 0.47 with bulk (docs/numerics.md "Session
+    11").  Checked: below 1 with bulk, and no grains (alpha > 1e-3) in
+    the top 5 d."""
+    import numpy as np
+    from foamcase import read_internal_scalar, read_internal_vector
+    from silocase import silo_case
+    case = silo_case("test_converged_steps", "air_bulk", cells=128,
+                     scheme="courant",
+                     control={"endTime": 4, "writeInterval": 4,
+                              "writeFormat": "ascii"})
+    with open(os.path.join(case, "system", "presetNumerics"), "a") as f:
+        f.write("faceViscosity   linear;\n"
+                "transposeStabilisationFaces bulk;\n")
+    out = run("granularInterFoam", case, log="log.granularInterFoam")[1]
+    assert "transposeStabilisationFaces bulk" in out
+    run("postProcess -func writeCellCentres -time 4", case,
+        log="log.writeCellCentres")
+    alpha = read_internal_scalar(os.path.join(case, "4", "alpha.grains"))
+    U = read_internal_vector(os.path.join(case, "4", "U"))
+    C = read_internal_vector(os.path.join(case, "4", "C"))
+    air = alpha < 0.01
+    speed = np.abs(U[air]).max()
+    lifted = int((alpha[C[:, 1] > 145] > 1e-3).sum())
+    print("bulk: largest air velocity component %.2f, grain cells in the "
+          "top 5 d: %d"
+          % (speed, lifted))
+    assert speed < 1.0
+    assert lifted == 0

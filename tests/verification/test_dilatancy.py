@@ -26,6 +26,8 @@ Checks:
   t = 2.76), and the log reports the grain mass the form destroys
   (about -1.2 per unit time just before, 0.6 % of the layer); the
   mass-conserving run logs nothing of the kind.
+The dilating chute runs with the viscous-limit scheme's coupling and with
+the courant scheme's (measured: the same phi, surface and drift 3.5e-13).
 """
 
 import glob

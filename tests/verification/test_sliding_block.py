@@ -35,7 +35,7 @@ import pytest
 
 from foamcase import block_box, run, write_dict, write_field
 from solvercase import control, write_common
-from silofoam import silomesh
+from verification.test_bagnold import COURANT_NUMERICS, COURANT_PIMPLE
 
 F = 0.5
 P_REF = 100.0
@@ -43,11 +43,6 @@ RHO = 1.0
 U0 = 1.0
 A = F * P_REF / RHO
 T_STOP = U0 * RHO / (F * P_REF)
-
-
-#: The courant scheme's coupling and numerics, as the presets write them
-COURANT_PIMPLE = dict(silomesh.SCHEMES["courant"]["solution"])
-COURANT_NUMERICS = dict(silomesh.SCHEMES["courant"]["numerics"])
 
 
 def make_block(path, dt, end, friction=None, scheme="viscousLimit"):

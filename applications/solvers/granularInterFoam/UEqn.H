@@ -35,7 +35,7 @@
     // (granularProperties transposeStabilisation, viscousTransposeTerm.H)
     if (granularProps.transposeStabilisation() > 0)
     {
-        UEqn += transposeStabilisation(granularProps, muEff, U);
+        UEqn += transposeStabilisation(granularProps, muEff, alpha1, U);
     }
 
     // Hele-Shaw front/back wall friction, paper Eq. (wall_NS): the implicit

@@ -13,6 +13,7 @@ const Foam::wordList Foam::granularProperties::keywords
     "bodyForceDirection",
     "viscousTranspose",
     "transposeStabilisation",
+    "transposeStabilisationFaces",
     "faceViscosity",
     "transposeAtWalls",
     "ddtFluxCorrection",
@@ -40,6 +41,13 @@ Foam::granularProperties::wallTractionNames
 ({
     { wallTraction::cellGradient, "cellGradient" },
     { wallTraction::zero, "zero" },
+});
+
+const Foam::Enum<Foam::granularProperties::stabilisationFaces>
+Foam::granularProperties::stabilisationFacesNames
+({
+    { stabilisationFaces::all, "all" },
+    { stabilisationFaces::bulk, "bulk" },
 });
 
 const Foam::Enum<Foam::granularProperties::fluxCorrection>
@@ -92,6 +100,7 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
     ),
     viscousTranspose_(transposeForm::etaDifference),
     transposeStabilisation_(0),
+    transposeStabilisationFaces_(stabilisationFaces::all),
     faceViscosity_(faceInterpolation::linear),
     transposeAtWalls_(wallTraction::cellGradient),
     ddtFluxCorrection_(fluxCorrection::standard),
@@ -123,6 +132,8 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
                      transposeAtWalls_);
     readOptionalEnum(*this, "ddtFluxCorrection", fluxCorrectionNames,
                      ddtFluxCorrection_);
+    readOptionalEnum(*this, "transposeStabilisationFaces",
+                     stabilisationFacesNames, transposeStabilisationFaces_);
     if (found("transposeStabilisation"))
     {
         transposeStabilisation_ = granularEntryChecks::readScalar
@@ -151,6 +162,8 @@ Foam::granularProperties::granularProperties(const objectRegistry& obr)
     Info<< "    viscousTranspose "
         << transposeFormNames[viscousTranspose_] << nl
         << "    transposeStabilisation " << transposeStabilisation_ << nl
+        << "    transposeStabilisationFaces "
+        << stabilisationFacesNames[transposeStabilisationFaces_] << nl
         << "    faceViscosity "
         << faceInterpolationNames[faceViscosity_] << nl
         << "    transposeAtWalls "

@@ -25,6 +25,10 @@ Usage
         // coefficient c |eta_N - eta_P| per face; 0 (default) is off.
         // See viscousTransposeTerm.H
         transposeStabilisation 1;
+        // Optional: the faces of that diffusion: all (default) or bulk
+        // (only between grain-bulk cells, where the transpose term acts;
+        // not at the free surface); see viscousTransposeTerm.H
+        transposeStabilisationFaces all;
         // Optional: interpolation of eta to the faces for div(eta grad U)
         // and the transpose term: linear (default) or harmonic; see
         // faceViscosity.H
@@ -103,6 +107,12 @@ public:
     //- Names of the wall tractions
     static const Enum<wallTraction> wallTractionNames;
 
+    //- Faces of the both-sides diffusion of the transpose term
+    enum class stabilisationFaces { all, bulk };
+
+    //- Names of the face sets
+    static const Enum<stabilisationFaces> stabilisationFacesNames;
+
     //- Time-derivative corrections of the face flux
     enum class fluxCorrection { standard, none };
 
@@ -118,6 +128,9 @@ private:
 
         //- Both-sides diffusion coefficient c of the transpose term
         scalar transposeStabilisation_;
+
+        //- Faces of the both-sides diffusion
+        stabilisationFaces transposeStabilisationFaces_;
 
         //- Interpolation of eta to the faces
         faceInterpolation faceViscosity_;
@@ -177,6 +190,12 @@ public:
         scalar transposeStabilisation() const
         {
             return transposeStabilisation_;
+        }
+
+        //- Faces of the both-sides diffusion
+        stabilisationFaces transposeStabilisationFaces() const
+        {
+            return transposeStabilisationFaces_;
         }
 };
 

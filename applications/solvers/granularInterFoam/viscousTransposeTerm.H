@@ -30,6 +30,16 @@ Description
 
     fvSchemes needs div(etaGradUT) only for the interFoam form.
 
+    transposeStabilisationFaces (with transposeStabilisation c > 0)
+        all (default): K_f = c |eta_N - eta_P| on every face, the free
+        surface included, where |eta_N - eta_P| is about etaMax although
+        the transpose term is off there.  bulk: only on faces of two cells
+        where the transpose term acts (no interface cell).  Measured at
+        dt 0.025 (docs/numerics.md "Session 11"): with all, the lag of K at
+        the free surface drives the air at up to 4 (N = 128) to 10
+        (N = 192) sqrt(g d) and carries grains to the top; with bulk the
+        air stays below 0.5.
+
     transposeAtWalls (etaDifference)
         On a wall with one velocity (noSlip) the traction of the transpose
         stress, Sf.(grad U)^T = grad(U.Sf), is exactly zero: U has no
@@ -70,6 +80,48 @@ Description
 
 namespace Foam
 {
+
+//- Cells with a face value of alpha below 0.99: the grain-air interface,
+//  where the etaDifference transpose term is switched off
+inline boolList interfaceCells(const volScalarField& alpha)
+{
+    const fvMesh& mesh = alpha.mesh();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const scalarField& w = mesh.weights().primitiveField();
+    const scalarField& a = alpha.primitiveField();
+    const scalar alphaBulk = 0.99;
+
+    boolList interface(mesh.nCells(), false);
+    forAll(own, facei)
+    {
+        const scalar wf = w[facei];
+        if (wf*a[own[facei]] + (1 - wf)*a[nei[facei]] < alphaBulk)
+        {
+            interface[own[facei]] = true;
+            interface[nei[facei]] = true;
+        }
+    }
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& pp = mesh.boundary()[patchi];
+        if (pp.size() == 0) continue;
+        const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
+        scalarField ab(ap);
+        if (ap.coupled())
+        {
+            const scalarField& wp = mesh.weights().boundaryField()[patchi];
+            ab = wp*ap.patchInternalField() + (1 - wp)*ap.patchNeighbourField();
+        }
+        const labelUList& fc = pp.faceCells();
+        forAll(fc, facei)
+        {
+            if (ab[facei] < alphaBulk) interface[fc[facei]] = true;
+        }
+    }
+    return interface;
+}
+
 
 //- Whether a patch field has one value on all its faces (of this rank)
 inline bool uniformValue(const fvPatchVectorField& Up)
@@ -113,8 +165,7 @@ inline tmp<volVectorField> viscousTransposeTerm
     // etaDifference, in one pass over the faces:
     //   res_P = 1/V_P sum_f (eta_f - eta_P) Sf.(grad U)^T_f
     // with eta_f the face viscosity of the Laplacian (faceViscosity.H),
-    // zeroed in cells with a face alpha below 0.99 (the grain-air
-    // interface)
+    // zeroed in the cells of the grain-air interface (interfaceCells)
     const fvMesh& mesh = U.mesh();
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
@@ -123,8 +174,6 @@ inline tmp<volVectorField> viscousTransposeTerm
     const tensorField& G = gradU.primitiveField();
     const scalarField& mu = muEff.primitiveField();
     const scalarField& muF = muEffFace.primitiveField();
-    const scalarField& a = alpha.primitiveField();
-    const scalar alphaBulk = 0.99;
 
     tmp<volVectorField> tres
     (
@@ -136,7 +185,7 @@ inline tmp<volVectorField> viscousTransposeTerm
         )
     );
     vectorField& res = tres.ref().primitiveFieldRef();
-    boolList interfaceCell(mesh.nCells(), false);
+    const boolList interfaceCell(interfaceCells(alpha));
 
     forAll(own, facei)
     {
@@ -147,11 +196,6 @@ inline tmp<volVectorField> viscousTransposeTerm
         const scalar muf = muF[facei];
         res[P] += (muf - mu[P])*t;
         res[N] -= (muf - mu[N])*t;
-        if (wf*a[P] + (1 - wf)*a[N] < alphaBulk)
-        {
-            interfaceCell[P] = true;
-            interfaceCell[N] = true;
-        }
     }
 
     forAll(mesh.boundary(), patchi)
@@ -163,7 +207,6 @@ inline tmp<volVectorField> viscousTransposeTerm
         const vectorField& Sfp = pp.Sf();
         const fvPatchTensorField& Gp = gradU.boundaryField()[patchi];
         const fvsPatchScalarField& muFp = muEffFace.boundaryField()[patchi];
-        const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
 
         const fvPatchVectorField& Up = U.boundaryField()[patchi];
         if
@@ -175,28 +218,21 @@ inline tmp<volVectorField> viscousTransposeTerm
             // transposeAtWalls zero, on a wall with one velocity (noSlip):
             // the traction Sf.(grad U)^T = grad(U.Sf) is zero there (no
             // tangential derivative; dU_n/dn = 0 by continuity)
-            forAll(fc, facei)
-            {
-                if (ap[facei] < alphaBulk) interfaceCell[fc[facei]] = true;
-            }
             continue;
         }
 
         tensorField Gb(Gp);
         const scalarField& mub = muFp;
-        scalarField ab(ap);
         if (Gp.coupled())
         {
             const scalarField& wp = mesh.weights().boundaryField()[patchi];
             Gb = wp*Gp.patchInternalField() + (1 - wp)*Gp.patchNeighbourField();
-            ab = wp*ap.patchInternalField() + (1 - wp)*ap.patchNeighbourField();
         }
 
         forAll(fc, facei)
         {
             const label P = fc[facei];
             res[P] += (mub[facei] - mu[P])*(Sfp[facei] & Gb[facei].T());
-            if (ab[facei] < alphaBulk) interfaceCell[P] = true;
         }
     }
 
@@ -215,15 +251,47 @@ inline tmp<fvVectorMatrix> transposeStabilisation
 (
     const granularProperties& props,
     const volScalarField& muEff,
+    const volScalarField& alpha,
     const volVectorField& U
 )
 {
-    const surfaceScalarField K
+    surfaceScalarField K
     (
         "transposeStabilisation",
         props.transposeStabilisation()
        *mag(fvc::snGrad(muEff))/U.mesh().deltaCoeffs()
     );
+
+    // transposeStabilisationFaces bulk: only where the transpose term acts
+    // (faces of two grain-bulk cells); at the free surface K would be
+    // about etaMax and its lag drives the air (docs/numerics.md
+    // "Session 11")
+    if
+    (
+        props.transposeStabilisationFaces()
+     == granularProperties::stabilisationFaces::bulk
+    )
+    {
+        const fvMesh& mesh = U.mesh();
+        const boolList interface(interfaceCells(alpha));
+        const labelUList& own = mesh.owner();
+        const labelUList& nei = mesh.neighbour();
+        scalarField& Ki = K.primitiveFieldRef();
+        forAll(Ki, facei)
+        {
+            if (interface[own[facei]] || interface[nei[facei]]) Ki[facei] = 0;
+        }
+        forAll(mesh.boundary(), patchi)
+        {
+            const labelUList& fc = mesh.boundary()[patchi].faceCells();
+            scalarField& Kp = K.boundaryFieldRef()[patchi];
+            forAll(Kp, facei)
+            {
+                if (interface[fc[facei]]) Kp[facei] = 0;
+            }
+        }
+    }
+
     return fvc::laplacian(K, U) - fvm::laplacian(K, U);
 }
 
