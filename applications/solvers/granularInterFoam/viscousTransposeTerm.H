@@ -35,10 +35,10 @@ Description
         surface included, where |eta_N - eta_P| is about etaMax although
         the transpose term is off there.  bulk: only on faces of two cells
         where the transpose term acts (no interface cell).  Measured at
-        dt 0.025 (docs/numerics.md "Session 11"): with all, the lag of K at
-        the free surface drives the air at up to 4 (N = 128) to 10
-        (N = 192) sqrt(g d) and carries grains to the top; with bulk the
-        air stays below 0.5.
+        dt 0.025 (docs/numerics.md "Session 11"): on the 128 x 128 silo,
+        with all the lag of K at the free surface drives the air at up to
+        4.3 sqrt(g d) and carries grains to the top; with bulk the air
+        stays at 0.47.  On the 192 x 192 silo a second driver remains.
 
     transposeAtWalls (etaDifference)
         On a wall with one velocity (noSlip) the traction of the transpose
