@@ -82,7 +82,8 @@ DEFAULT = [k for k in CONFIGS if k != "fine"]
 SILOS = {2: "twoOrifice", 1: "singleOrifice"}
 
 
-def _sub(path, pattern, repl):
+def sub_once(path, pattern, repl):
+    """Replace the single match of pattern (multi-line) in the file."""
     with open(path) as f:
         text = f.read()
     new, n = re.subn(pattern, repl, text, flags=re.M)
@@ -92,21 +93,22 @@ def _sub(path, pattern, repl):
         f.write(new)
 
 
-def prepare(case, orifices, name):
-    """The tutorial with the configuration's mesh and scheme."""
-    resolution = CONFIGS[name][0]
+def prepare(case, orifices, resolution, end):
+    """The tutorial with the given siloDict resolution lines (instead of
+    its preset), run to end and written there only."""
     shutil.rmtree(case, ignore_errors=True)
     src = os.path.join(ROOT, "tutorials", "silo", SILOS[orifices])
     for d in ("system", "constant", "0.orig"):
         shutil.copytree(os.path.join(src, d), os.path.join(case, d))
-    _sub(os.path.join(case, "system", "siloDict"), r"^preset\s+\w+;",
-         resolution.rstrip("\n"))
+    sub_once(os.path.join(case, "system", "siloDict"), r"^preset\s+\w+;",
+             resolution.rstrip("\n"))
     ctrl = os.path.join(case, "system", "controlDict")
-    _sub(ctrl, r"^endTime\s+\S+;", "endTime %g;" % END)
-    _sub(ctrl, r"^writeInterval\s+\S+;", "writeInterval %g;" % END)
+    sub_once(ctrl, r"^endTime\s+\S+;", "endTime %g;" % end)
+    sub_once(ctrl, r"^writeInterval\s+\S+;", "writeInterval %g;" % end)
 
 
-def _run(cmd, case, log):
+def run_logged(cmd, case, log):
+    """Run cmd in case with its output in case/log; raise if it fails."""
     with open(os.path.join(case, log), "w") as f:
         r = subprocess.run(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT)
     if r.returncode:
@@ -115,15 +117,15 @@ def _run(cmd, case, log):
 
 
 def run_case(case, orifices, name):
-    prepare(case, orifices, name)
+    prepare(case, orifices, CONFIGS[name][0], END)
     start = time.monotonic()
-    _run([sys.executable, "-m", "silofoam.silomesh", "."], case,
+    run_logged([sys.executable, "-m", "silofoam.silomesh", "."], case,
          "log.silomesh")
-    _run(["blockMesh"], case, "log.blockMesh")
+    run_logged(["blockMesh"], case, "log.blockMesh")
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
-    _run(["setFields"], case, "log.setFields")
-    _run(["granularInterFoam"], case, "log.granularInterFoam")
-    _run(["siloFlowRate", ".", "--skip", "%g" % SKIP], case,
+    run_logged(["setFields"], case, "log.setFields")
+    run_logged(["granularInterFoam"], case, "log.granularInterFoam")
+    run_logged(["siloFlowRate", ".", "--skip", "%g" % SKIP], case,
          "log.siloFlowRate")
     wall = time.monotonic() - start
     with open(os.path.join(case, "flowRate.json")) as f:

@@ -33,12 +33,13 @@ import json
 import os
 import re
 import shutil
-import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
 import numpy as np
+
+from accuracy_per_second import prepare, run_logged  # the same case steps
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORK = os.path.join(ROOT, "benchmarks", "_work", "converged_steps")
@@ -62,43 +63,17 @@ CONFIGS = {
 STANDARD = "viscous128_5"
 
 
-def _edit(path, pattern, repl):
-    with open(path) as f:
-        text = f.read()
-    new, n = re.subn(pattern, repl, text, flags=re.M)
-    if n != 1:
-        raise RuntimeError("%s: %r matched %d times" % (path, pattern, n))
-    with open(path, "w") as f:
-        f.write(new)
-
-
 def _append(path, text):
     with open(path, "a") as f:
         f.write(text)
 
 
-def _run(cmd, case, log):
-    with open(os.path.join(case, log), "w") as f:
-        r = subprocess.run(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT)
-    if r.returncode:
-        raise RuntimeError("%s failed in %s (see %s)"
-                           % (" ".join(cmd), case, log))
-
-
 def run_case(name):
     n, scheme, visc = CONFIGS[name]
     case = os.path.join(WORK, name)
-    shutil.rmtree(case, ignore_errors=True)
-    src = os.path.join(ROOT, "tutorials", "silo", "twoOrifice")
-    for d in ("system", "constant", "0.orig"):
-        shutil.copytree(os.path.join(src, d), os.path.join(case, d))
-    _edit(os.path.join(case, "system", "siloDict"), r"^preset\s+\w+;",
-          "cellsAcross %d;\nscheme %s;" % (n, scheme))
-    ctrl = os.path.join(case, "system", "controlDict")
-    _edit(ctrl, r"^endTime\s+\S+;", "endTime %g;" % END)
-    _edit(ctrl, r"^writeInterval\s+\S+;", "writeInterval %g;" % END)
+    prepare(case, 2, "cellsAcross %d;\nscheme %s;" % (n, scheme), END)
     start = time.monotonic()
-    _run([sys.executable, "-m", "silofoam.silomesh", "."], case,
+    run_logged([sys.executable, "-m", "silofoam.silomesh", "."], case,
          "log.silomesh")
     # after silomesh: the entries that differ from the scheme's own
     if visc is not None:
@@ -106,11 +81,11 @@ def run_case(name):
                 "maxViscousNo    %g;\n" % visc)
     _append(os.path.join(case, "system", "presetNumerics"),
             "faceViscosity   linear;\n")
-    _run(["blockMesh"], case, "log.blockMesh")
+    run_logged(["blockMesh"], case, "log.blockMesh")
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
-    _run(["setFields"], case, "log.setFields")
+    run_logged(["setFields"], case, "log.setFields")
     try:
-        _run(["granularInterFoam"], case, "log.granularInterFoam")
+        run_logged(["granularInterFoam"], case, "log.granularInterFoam")
     except RuntimeError:
         log = open(os.path.join(case, "log.granularInterFoam")).read()
         m = re.search(r"Numerical trouble at time (\S+)", log)
@@ -119,7 +94,7 @@ def run_case(name):
                     "stopped by the guard at t = %.2f" % float(m.group(1))
                     if m else "granularInterFoam failed"),
                 "wall_s": round(time.monotonic() - start, 1)}
-    _run(["siloFlowRate", ".", "--skip", "%g" % SKIP], case,
+    run_logged(["siloFlowRate", ".", "--skip", "%g" % SKIP], case,
          "log.siloFlowRate")
     wall = time.monotonic() - start
     with open(os.path.join(case, "flowRate.json")) as f:
