@@ -50,7 +50,7 @@ OUT = os.path.join(ROOT, "docs")
 END, SKIP = 16.0, 8.0
 #: the development session a new result is recorded under (the table shows
 #: it: wall times from different sessions had different machine loads)
-SESSION = 11
+SESSION = 12
 
 GRADED = "bulkCellSize 3.125;\nrefinementMargin 9.375;\nexpansionRatio 1.15;\n"
 

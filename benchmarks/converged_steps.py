@@ -16,7 +16,7 @@ table: writes docs/converged-steps.md:
 - the viscous-limit scheme (PISO, linear face eta) at maxViscousNo 10, 5
   and 2.5 on N = 96 and 5 and 2.5 on N = 128, extrapolated to dt -> 0 at
   first order in dt (dt is proportional to maxViscousNo there);
-- the courant scheme (SIMPLEC, 4 outer iterations, dt by maxCo 0.5 up to
+- the courant scheme (SIMPLEC, 4 outer iterations, dt by maxCo up to
   0.025, maxViscousNo off) on N = 96, 128 and 192 with the same linear
   face viscosity, so that only the time stepping differs;
 - the targets: Q_hat within 1 % of the dt -> 0 value, the wall-time ratio
@@ -39,7 +39,7 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 
 import numpy as np
 
-from accuracy_per_second import prepare, run_logged  # the same case steps
+from accuracy_per_second import SESSION, prepare, run_logged  # the same steps
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORK = os.path.join(ROOT, "benchmarks", "_work", "converged_steps")
@@ -81,19 +81,24 @@ def run_case(name):
                 "maxViscousNo    %g;\n" % visc)
     _append(os.path.join(case, "system", "presetNumerics"),
             "faceViscosity   linear;\n")
+    controls = dict(re.findall(r"(?m)^(maxCo|maxDeltaT)\s+(\S+);",
+                               open(os.path.join(case, "system",
+                                                 "presetControls")).read()))
     run_logged(["blockMesh"], case, "log.blockMesh")
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
     run_logged(["setFields"], case, "log.setFields")
+    base = {"name": name, "N": n, "scheme": scheme, "maxViscousNo": visc,
+            "maxCo": float(controls["maxCo"]),
+            "maxDeltaT": float(controls["maxDeltaT"]), "session": SESSION}
     try:
         run_logged(["granularInterFoam"], case, "log.granularInterFoam")
     except RuntimeError:
         log = open(os.path.join(case, "log.granularInterFoam")).read()
         m = re.search(r"Numerical trouble at time (\S+)", log)
-        return {"name": name, "N": n, "scheme": scheme,
-                "maxViscousNo": visc, "failed": (
-                    "stopped by the guard at t = %.2f" % float(m.group(1))
-                    if m else "granularInterFoam failed"),
-                "wall_s": round(time.monotonic() - start, 1)}
+        return dict(base, failed=(
+            "stopped by the guard at t = %.2f" % float(m.group(1))
+            if m else "granularInterFoam failed"),
+            wall_s=round(time.monotonic() - start, 1))
     run_logged(["siloFlowRate", ".", "--skip", "%g" % SKIP], case,
          "log.siloFlowRate")
     wall = time.monotonic() - start
@@ -104,12 +109,12 @@ def run_case(name):
     outer = [int(k) for k in
              re.findall(r"(?m)^Outer iterations: (\d+) of", log)]
     clock = re.findall(r"(?m)ClockTime = (\S+) s", log)
-    return {"name": name, "N": n, "scheme": scheme, "maxViscousNo": visc,
+    return dict(base, **{
             "Q_hat": fr["Q_hat"], "steady": fr["steady"],
             "wall_s": round(wall, 1),
             "solver_s": float(clock[-1]) if clock else None,
             "steps": steps,
-            "outer_per_step": (sum(outer) / len(outer)) if outer else 1.0}
+            "outer_per_step": (sum(outer) / len(outer)) if outer else 1.0})
 
 
 def load():
@@ -175,28 +180,35 @@ def table(args):
              "# Converged steps at a Courant-bound Δt (issue I's targets)",
              "", "Two-orifice silo of Table 1, uniform N × N, linear face "
              "viscosity for both schemes, t = 0 … %g from rest, Q̂ over "
-             "t ≥ %g; wall time from the empty case to the number, "
-             "measured two runs at a time on the 2-core machine "
+             "t ≥ %g; wall time from the empty case to the number on "
+             "the 2-core machine, with the number of runs that shared it "
              "(benchmarks/converged_steps.py; results in "
              "benchmarks/results/converged_steps.json)." % (END, SKIP), "",
              "| configuration | N | Δt control | steps | outer iterations "
-             "per step | Q̂ | wall s | wall per outer iteration, ms |",
-             "|---|---|---|---|---|---|---|---|"]
+             "per step | Q̂ | wall s | wall per outer iteration, ms | "
+             "runs at a time | session |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for name in CONFIGS:
         r = res.get(name)
         if not r:
             continue
+        # sessions before 12 recorded neither the session nor maxCo (0.5)
         control = ("maxViscousNo %g" % r["maxViscousNo"]
-                   if r["maxViscousNo"] else "maxCo 0.5, maxDeltaT 0.025")
+                   if r["maxViscousNo"] else "maxCo %g, maxDeltaT %g"
+                   % (r.get("maxCo", 0.5), r.get("maxDeltaT", 0.025)))
+        session = r.get("session", 11)
         if "failed" in r:
-            lines.append("| %s | %d | %s | | | %s | %s | |"
+            lines.append("| %s | %d | %s | | | %s | %s | | %s | %s |"
                          % (name, r["N"], control, r["failed"],
-                            "%.0f" % r["wall_s"] if r["wall_s"] else ""))
+                            "%.0f" % r["wall_s"] if r["wall_s"] else "",
+                            r.get("jobs", ""), session))
             continue
         per = 1000 * r["wall_s"] / (r["steps"] * r["outer_per_step"])
-        lines.append("| %s | %d | %s | %d | %.1f | %.2f | %.0f | %.1f |"
-                     % (name, r["N"], control, r["steps"],
-                        r["outer_per_step"], r["Q_hat"], r["wall_s"], per))
+        lines.append("| %s | %d | %s | %d | %.1f | %.2f | %.0f | %.1f | %s "
+                     "| %s |" % (name, r["N"], control, r["steps"],
+                                 r["outer_per_step"], r["Q_hat"],
+                                 r["wall_s"], per, r.get("jobs", ""),
+                                 session))
     lines += ["", "## Against the targets", ""]
     ok = {k: r for k, r in res.items() if "failed" not in r}
     observed = None                     # the order of the 3-level series

@@ -107,10 +107,11 @@ def _why_not(case):
         if gp.get(ext, {}).get("type", "none") != "none":
             return "%s on" % ext
     try:
-        pimple = read(os.path.join(case, "system", "fvSolution")).get(
-            "PIMPLE", {})
+        solution = read(os.path.join(case, "system", "fvSolution"))
     except (OSError, FoamDictError) as err:
         return str(err)
+    pimple = solution.get("PIMPLE", {})
+    solvers = solution.get("solvers", {})
     # the preset's scheme, as silomesh writes it: nothing overridden
     preset = silomesh.PRESETS[silo["preset"]]
     for k, v in silomesh.SCHEMES[preset["scheme"]]["numerics"]:
@@ -120,7 +121,20 @@ def _why_not(case):
         if str(pimple.get(k, {"consistent": "no"}.get(k))) != str(v):
             return "time stepping other than the preset's (PIMPLE %s = %s, " \
                 "not %s)" % (k, pimple.get(k), v)
+    for name, entries in silomesh.solver_settings(preset["scheme"]).items():
+        for k, v in entries.items():
+            got = solvers.get(name, {}).get(k)
+            if str(got) != str(v) and not _same_number(got, v):
+                return "momentum solver other than the preset's (solvers " \
+                    "%s %s = %s, not %s)" % (name, k, got, v)
     return None
+
+
+def _same_number(a, b):
+    try:
+        return float(a) == float(b)
+    except (TypeError, ValueError):
+        return False
 
 
 def measured_error(case):

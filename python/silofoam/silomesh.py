@@ -61,7 +61,8 @@ an explicit graded mesh (exactly one of the three):
 A preset fixes the mesh, the time stepping and the face viscosity (its
 ``scheme``, SCHEMES below); silomesh writes them to
 ``system/presetControls`` (included by controlDict),
-``system/presetSolution`` (included in fvSolution's PIMPLE) and
+``system/presetSolution`` (included in fvSolution's PIMPLE),
+``system/presetSolvers`` (included in fvSolution's solvers) and
 ``system/presetNumerics`` (included by constant/granularProperties).
 With ``cellsAcross`` or explicit graded entries the optional ``scheme``
 entry picks viscousLimit (default: the standard preset's controls),
@@ -141,11 +142,18 @@ GRADED_PRESET = dict(bulkCellSize=3.125, refinementMargin=9.375,
 #:   viscous number of 50 (docs/numerics.md "Session 9"), without the
 #:   time-derivative flux correction (ddtFluxCorrection none), whose
 #:   weight made the steady flow rate depend on dt by 3 %, and dt set by
-#:   maxCo up to maxDeltaT 0.025, above which the free surface in the
+#:   maxCo 0.25 up to maxDeltaT 0.025, above which the free surface in the
 #:   bulk cells develops column-wise wiggles that lose grains through the
-#:   top (docs/numerics.md "Session 10").
-#: Each is written to system/presetSolution (fvSolution PIMPLE) and
-#: system/presetNumerics (granularProperties).
+#:   top (docs/numerics.md "Session 10"; at maxCo 0.5 the 192-cell silo
+#:   stops with grains in a top corner, "Session 12").
+#:   Its both-sides diffusion acts only between two bulk cells
+#:   (transposeStabilisationFaces bulk: on the free surface it drove an
+#:   air updraft, "Session 11"), and the momentum predictor of an
+#:   intermediate outer iteration is solved to relTol 0.1, the last one to
+#:   1e-6 (a third less wall time, Q-hat within 0.1 %, "Session 12").
+#: Each is written to system/presetSolution (fvSolution PIMPLE),
+#: system/presetNumerics (granularProperties) and system/presetSolvers
+#: (fvSolution solvers; empty where the case's own solvers hold).
 SCHEMES = {
     "viscousLimit": {
         "solution": [("momentumPredictor", "yes"), ("nOuterCorrectors", 1),
@@ -161,10 +169,14 @@ SCHEMES = {
 SCHEMES["courant"] = {
     "solution": SCHEMES["converged"]["solution"],
     "numerics": SCHEMES["converged"]["numerics"]
-    + [("transposeAtWalls", "zero"), ("ddtFluxCorrection", "none")]}
+    + [("transposeAtWalls", "zero"), ("ddtFluxCorrection", "none"),
+       ("transposeStabilisationFaces", "bulk")],
+    "solvers": [("U", [("solver", "PBiCGStab"), ("preconditioner", "DILU"),
+                       ("tolerance", "1e-6"), ("relTol", "0.1")]),
+                ("UFinal", [("$U", None), ("relTol", "0")])]}
 _VISCOUS = dict(scheme="viscousLimit", maxCo=0.5, maxDeltaT=0.05)
 _CONVERGED = dict(scheme="converged", maxCo=0.5)
-_COURANT = dict(scheme="courant", maxCo=0.5, maxDeltaT=0.025)
+_COURANT = dict(scheme="courant", maxCo=0.25, maxDeltaT=0.025)
 PRESETS = {
     "fast": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=16)),
     "courant32": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=32)),
@@ -947,6 +959,36 @@ def preset_solution(controls):
             + _entries(solution_entries(controls)))
 
 
+def preset_solvers(controls):
+    """Text of system/presetSolvers (included at the end of fvSolution's
+    solvers: an exact name there overrides the case's "U.*")."""
+    text = (HEADER % "presetSolvers"
+            + "// preset %s, scheme %s\n" % (controls["preset"],
+                                             controls["scheme"]))
+    solvers = SCHEMES[controls["scheme"]].get("solvers", [])
+    if not solvers:
+        return text + "// none: the case's own solvers hold\n"
+    for name, entries in solvers:
+        text += "%s\n{\n" % name + "".join(
+            "    %s;\n" % k if v is None else "    %-15s %s;\n" % (k, v)
+            for k, v in entries) + "}\n"
+    return text
+
+
+def solver_settings(scheme):
+    """{name: {entry: value}} of a scheme's presetSolvers, with each
+    '$name' entry expanded (as OpenFOAM reads it)."""
+    out = {}
+    for name, entries in SCHEMES[scheme].get("solvers", []):
+        out[name] = {}
+        for k, v in entries:
+            if v is None:
+                out[name].update(out[k.lstrip("$")])
+            else:
+                out[name][k] = v
+    return out
+
+
 #: What the conical hopper's meshes add to the preset's numerics: the
 #: exact (zero) transpose traction on its walls; with the extrapolated
 #: cell gradient the converged scheme diverges at the cone wall
@@ -970,6 +1012,7 @@ def write_case_dicts(case):
     geo = read_silo_dict(case)
     files = [("presetControls", preset_controls(geo.controls)),
              ("presetSolution", preset_solution(geo.controls)),
+             ("presetSolvers", preset_solvers(geo.controls)),
              ("presetNumerics", preset_numerics(geo.controls,
                                                 hopper=geo.hopper is not None)),
              ("setFieldsDict", geo.set_fields_dict())] + geo.mesh_files()

@@ -20,7 +20,7 @@ BENCH = os.path.join(ROOT, "benchmarks")
 EXPECT = {
     "accuracy_study.py": "| 64 | 2.344 |",
     "accuracy_per_second.py": "| **graded n = 4, PISO** |",
-    "converged_steps.py": "| courant32 | 32 | maxCo 0.5, maxDeltaT 0.025 |",
+    "converged_steps.py": "| courant32 | 32 | maxCo 0.25, maxDeltaT 0.025 |",
     "cost_extensions.sh": "all ",
     "cost_muI.py": "ratio granularInterFoam/interFoam:",
     "full_drain.sh": "full drain: PASS",

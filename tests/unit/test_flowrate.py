@@ -162,6 +162,12 @@ def test_accurate_preset_is_measured_with_its_outer_iterations(
     ("constant/granularProperties", '#include "../system/presetNumerics"',
      '#include "../system/presetNumerics"\nfaceViscosity linear;',
      "faceViscosity = linear"),
+    ("constant/granularProperties", '#include "../system/presetNumerics"',
+     '#include "../system/presetNumerics"\ntransposeStabilisationFaces all;',
+     "transposeStabilisationFaces = all"),
+    ("system/fvSolution", '#include "presetSolvers"',
+     '#include "presetSolvers"\n    UFinal { $U; tolerance 1e-9; relTol 0; }',
+     "solvers UFinal tolerance = 1e-09"),
 ])
 def test_changed_case_is_not_measured(tmp_path, file, old, new, why):
     from silofoam import discretisation

@@ -172,15 +172,16 @@ def test_courant_scheme_reaches_the_dt_limit_on_the_coarse_silo():
 
 
 def test_bulk_stabilisation_keeps_the_air_calm():
-    """transposeStabilisationFaces bulk: the both-sides diffusion only
-    between grain-bulk cells.  On the free surface its coefficient
-    |eta_N - eta_P| is about etaMax, and with 4 outer iterations at
-    dt 0.025 its lag drives the air: the standard silo (N = 128, courant
-    scheme, linear face viscosity) measured a largest air velocity
-    component (alpha < 0.01) of 4.27 sqrt(g d) at t = 4 with all faces,
-    0.40 at dt 0.005, and 0.47 with bulk (docs/numerics.md "Session
-    11").  Checked: below 1 with bulk, and no grains (alpha > 1e-3) in
-    the top 5 d."""
+    """transposeStabilisationFaces bulk (part of the courant scheme since
+    session 12): the both-sides diffusion only between grain-bulk cells.
+    On the free surface its coefficient |eta_N - eta_P| is about etaMax,
+    and with 4 outer iterations at dt 0.025 its lag drives the air: the
+    standard silo (N = 128, courant scheme, linear face viscosity)
+    measured a largest air velocity component (alpha < 0.01) of
+    4.27 sqrt(g d) at t = 4 with all faces, 0.40 at dt 0.005, and 0.47
+    with bulk (docs/numerics.md "Session 11").  Checked: the scheme
+    writes bulk, the air stays below 1, and no grains (alpha > 1e-3) are
+    in the top 5 d."""
     import numpy as np
     from foamcase import read_internal_scalar, read_internal_vector
     from silocase import silo_case
@@ -188,9 +189,11 @@ def test_bulk_stabilisation_keeps_the_air_calm():
                      scheme="courant",
                      control={"endTime": 4, "writeInterval": 4,
                               "writeFormat": "ascii"})
-    with open(os.path.join(case, "system", "presetNumerics"), "a") as f:
-        f.write("faceViscosity   linear;\n"
-                "transposeStabilisationFaces bulk;\n")
+    numerics = os.path.join(case, "system", "presetNumerics")
+    assert re.search(r"(?m)^transposeStabilisationFaces\s+bulk;",
+                     open(numerics).read())
+    with open(numerics, "a") as f:
+        f.write("faceViscosity   linear;\n")
     out = run("granularInterFoam", case, log="log.granularInterFoam")[1]
     assert "transposeStabilisationFaces bulk" in out
     run("postProcess -func writeCellCentres -time 4", case,
