@@ -25,8 +25,8 @@ fixed dt (SIMPLEC, 4 outer iterations, both-sides diffusion, harmonic face
 viscosity; presets converged8 and converged16), and with the courant
 scheme (the same with the zero wall traction of the transpose term, no
 time-derivative flux correction and dt by maxCo up to 0.025; presets
-fast, courant32 and courant48; accurate is courant32 with 8 outer
-iterations; docs/numerics.md "Session 10" and "Session 11").
+fast, courant32 and courant48; accurate is 40 orifice cells with 8
+outer iterations; docs/numerics.md "Session 10" to "Session 12").
 
 --smoke: one graded case of 4 orifice cells to t = 1 (fit over
 t >= 0.5) in benchmarks/_work/smoke_accuracy_per_second, table there.
@@ -75,7 +75,7 @@ CONFIGS = {
     "courant32": ("preset courant32;\n", "courant n = 32 (preset courant32)"),
     "courant48": ("preset courant48;\n", "courant n = 48 (preset courant48)"),
     "accurate": ("preset accurate;\n",
-                 "courant n = 32, 8 outer iterations (preset accurate)"),
+                 "courant n = 40, 8 outer iterations (preset accurate)"),
 }
 #: run by default (fine takes half an hour: --only fine)
 DEFAULT = [k for k in CONFIGS if k != "fine"]

@@ -38,14 +38,14 @@ def _row(q, q0, dq0):
 #: (orifices, preset): (Q_hat of the preset, relative error, grid limit Q0,
 #: its uncertainty)
 MEASURED = {
-    # the courant scheme (sessions 10 and 11): graded 16, 32 and 48
-    # orifice cells, dt by maxCo 0.5 up to 0.025, t = 0 ... 16 from rest,
-    # fit t >= 8; accurate is courant32 with 8 outer iterations
+    # the courant scheme (session 12): graded 16, 32 and 48 orifice
+    # cells, dt by maxCo 0.5 up to 0.025, t = 0 ... 16 from rest, fit
+    # t >= 8; accurate is 40 cells with 8 outer iterations
     # (benchmarks/accuracy_per_second.py, docs/accuracy-per-second.md)
-    (2, "fast"): _row(59.76, Q0_TWO, DQ0_TWO),
-    (2, "courant32"): _row(60.52, Q0_TWO, DQ0_TWO),
-    (2, "accurate"): _row(61.13, Q0_TWO, DQ0_TWO),
-    (2, "courant48"): _row(60.69, Q0_TWO, DQ0_TWO),
+    (2, "fast"): _row(59.87, Q0_TWO, DQ0_TWO),
+    (2, "courant32"): _row(60.61, Q0_TWO, DQ0_TWO),
+    (2, "accurate"): _row(61.34, Q0_TWO, DQ0_TWO),
+    (2, "courant48"): _row(60.62, Q0_TWO, DQ0_TWO),
     (2, "converged8"): _row(58.00, Q0_TWO, DQ0_TWO),
     (2, "converged16"): _row(59.34, Q0_TWO, DQ0_TWO),
     (2, "coarse"): _row(43.63, Q0_TWO, DQ0_TWO),
@@ -53,10 +53,10 @@ MEASURED = {
     (2, "fine"): _row(51.33, Q0_TWO, DQ0_TWO),
     (2, "graded8"): _row(47.49, Q0_TWO, DQ0_TWO),
     (2, "graded16"): _row(53.49, Q0_TWO, DQ0_TWO),
-    (1, "fast"): _row(31.14, Q0_ONE, DQ0_ONE),
-    (1, "courant32"): _row(31.83, Q0_ONE, DQ0_ONE),
-    (1, "accurate"): _row(31.78, Q0_ONE, DQ0_ONE),
-    (1, "courant48"): _row(32.03, Q0_ONE, DQ0_ONE),
+    (1, "fast"): _row(31.09, Q0_ONE, DQ0_ONE),
+    (1, "courant32"): _row(31.76, Q0_ONE, DQ0_ONE),
+    (1, "accurate"): _row(31.92, Q0_ONE, DQ0_ONE),
+    (1, "courant48"): _row(32.04, Q0_ONE, DQ0_ONE),
     (1, "converged8"): _row(29.83, Q0_ONE, DQ0_ONE),
     (1, "converged16"): _row(31.09, Q0_ONE, DQ0_ONE),
     (1, "coarse"): _row(21.74, Q0_ONE, DQ0_ONE),

@@ -113,7 +113,7 @@ GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
 
 #: Resolution presets: the mesh, the scheme and the time-step controls
 #: (docs/numerics.md, docs/accuracy.md).  fast (16 cells across an
-#: orifice), courant32 (32) and accurate (32, with 8 outer iterations per
+#: orifice), courant32 (32) and accurate (40, with 8 outer iterations per
 #: step instead of 4), all graded with the courant scheme, are the ones to
 #: use; their measured errors and wall times are in
 #: discretisation.MEASURED and tutorials/silo/README.md.  courant48 (the
@@ -142,15 +142,18 @@ GRADED_PRESET = dict(bulkCellSize=3.125, refinementMargin=9.375,
 #:   viscous number of 50 (docs/numerics.md "Session 9"), without the
 #:   time-derivative flux correction (ddtFluxCorrection none), whose
 #:   weight made the steady flow rate depend on dt by 3 %, and dt set by
-#:   maxCo 0.25 up to maxDeltaT 0.025, above which the free surface in the
+#:   maxCo 0.5 up to maxDeltaT 0.025, above which the free surface in the
 #:   bulk cells develops column-wise wiggles that lose grains through the
-#:   top (docs/numerics.md "Session 10"; at maxCo 0.5 the 192-cell silo
-#:   stops with grains in a top corner, "Session 12").
+#:   top (docs/numerics.md "Session 10").  On a uniform mesh
+#:   (cellsAcross) maxCo is 0.25: at 0.5 the 192-cell silo stops with
+#:   grains in a top corner; on the graded presets 0.25 binds in the
+#:   orifice cells and moves Q-hat by up to -1.4 % ("Session 12").
 #:   Its both-sides diffusion acts only between two bulk cells
 #:   (transposeStabilisationFaces bulk: on the free surface it drove an
 #:   air updraft, "Session 11"), and the momentum predictor of an
-#:   intermediate outer iteration is solved to relTol 0.1, the last one to
-#:   1e-6 (a third less wall time, Q-hat within 0.1 %, "Session 12").
+#:   intermediate outer iteration is solved to relTol 0.01, the last one
+#:   to 1e-6 (a quarter less wall time; relTol 0.1 cost the one-orifice
+#:   fast preset 1.5 % of Q-hat, "Session 12").
 #: Each is written to system/presetSolution (fvSolution PIMPLE),
 #: system/presetNumerics (granularProperties) and system/presetSolvers
 #: (fvSolution solvers; empty where the case's own solvers hold).
@@ -172,15 +175,17 @@ SCHEMES["courant"] = {
     + [("transposeAtWalls", "zero"), ("ddtFluxCorrection", "none"),
        ("transposeStabilisationFaces", "bulk")],
     "solvers": [("U", [("solver", "PBiCGStab"), ("preconditioner", "DILU"),
-                       ("tolerance", "1e-6"), ("relTol", "0.1")]),
+                       ("tolerance", "1e-6"), ("relTol", "0.01")]),
                 ("UFinal", [("$U", None), ("relTol", "0")])]}
 _VISCOUS = dict(scheme="viscousLimit", maxCo=0.5, maxDeltaT=0.05)
 _CONVERGED = dict(scheme="converged", maxCo=0.5)
-_COURANT = dict(scheme="courant", maxCo=0.25, maxDeltaT=0.025)
+_COURANT = dict(scheme="courant", maxCo=0.5, maxDeltaT=0.025)
+#: maxCo of the courant scheme on a uniform mesh (cellsAcross)
+UNIFORM_COURANT_MAXCO = 0.25
 PRESETS = {
     "fast": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=16)),
     "courant32": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=32)),
-    "accurate": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=32),
+    "accurate": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=40),
                      nOuterCorrectors=8),
     "courant48": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=48)),
     "converged8": dict(_CONVERGED,
@@ -915,6 +920,8 @@ def resolution(d, source="siloDict"):
                             "(%s) or the graded entries (%s)"
                             % (source, KEYS["preset"], KEYS["cellsAcross"],
                                ", ".join(GRADED_KEYS)))
+    if scheme == "courant":
+        controls["maxCo"] = UNIFORM_COURANT_MAXCO
     return dict(controls, cellsAcross=d["cellsAcross"], preset="custom")
 
 

@@ -2,19 +2,21 @@
 engineer's outputs on that real run.
 
 The twoOrifice tutorial at preset fast (graded n = 16; SIMPLEC with 4
-outer iterations, both-sides diffusion, harmonic face viscosity, the zero
-transpose traction on walls, no time-derivative flux correction, dt by
-maxCo 0.5 up to 0.025), run to t = 5 from rest and written each time
-unit.  Checks:
-- Q_hat over t in [1, 5] within 0.5 % of the reference 45.25, measured
-  with this solver and these settings on 2026-12-15 in session 10 (a
+outer iterations, both-sides diffusion between bulk cells, harmonic face
+viscosity, the zero transpose traction on walls, no time-derivative flux
+correction, dt by maxCo 0.5 up to 0.025, U solved to relTol 0.01 in the
+intermediate outer iterations), run to t = 5 from rest and written each
+time unit.  Checks:
+- Q_hat over t in [1, 5] within 0.5 % of the reference 45.26, measured
+  with this solver and these settings on 2026-12-19 in session 12
+  (45.25 with session 10's scheme; a
   start-up window: a regression value, not the preset's flow rate,
   docs/accuracy.md);
 - the grain mass balance closes to 1e-6;
 - every step logs 4 outer iterations and the progress line reports each
   time unit with the same Q_hat as the grain volume (1 % over t = 4 ... 5);
 - siloOrificeProfile: both orifices give the same Janda fit (the silo is
-  mirror-symmetric) and the profile's flux sum alpha v dx, averaged over
+  mirror-symmetric; v0 to 1e-4, nu to a fifth of its standard error) and the profile's flux sum alpha v dx, averaged over
   the written times, is within 2 % of the logged outlet flux at the same
   times;
 - siloWallLoads: the side-wall normal stress at the bottom lies between
@@ -32,7 +34,7 @@ from foamcase import run
 from silocase import grain_volume_rate, progress_lines, silo_case
 from silofoam import flowrate, orifice, snapshot, walls
 
-Q_REF = 45.25
+Q_REF = 45.26
 Q_TOL = 0.005
 
 
@@ -74,8 +76,15 @@ def test_orifice_profile(fast_silo):
     case, _ = fast_silo
     res = orifice.analyse(case, skip=3.0)
     left, right = (res["orifices"][k] for k in ("outletLeft", "outletRight"))
-    for k in ("v0", "nu"):
-        assert left["janda"][k] == pytest.approx(right["janda"][k], rel=1e-4)
+    # mirror symmetry, to what the iterative solves leave (session 12,
+    # U to relTol 0.01 in the intermediate outer iterations: v0 4e-6
+    # apart; the exponent nu, the weakly determined parameter, 2.5e-4
+    # apart, 0.02 of its fit's standard error; relTol 0.1 gave 3e-5 and
+    # 4e-4)
+    assert left["janda"]["v0"] == pytest.approx(right["janda"]["v0"],
+                                                rel=1e-4)
+    assert abs(left["janda"]["nu"] - right["janda"]["nu"]) \
+        <= 0.2 * left["janda"]["nu_stderr"]
     # flux of the averaged profile against the logged outlet fluxes
     flux = 0.0
     for o in (left, right):

@@ -16,7 +16,7 @@ from foamcase import write_dict
 from silofoam import flowrate
 
 #: The preset of the planar tutorials (their siloDict)
-TUTORIAL_PRESET = "courant32"
+TUTORIAL_PRESET = "accurate"
 
 
 def write_logs(case, t, V, fluxes):
@@ -121,8 +121,9 @@ def test_measured_error_of_the_tutorials(tmp_path, name, orifices):
 @pytest.mark.parametrize("n_outer,measured", [(None, True), (4, False)])
 def test_accurate_preset_is_measured_with_its_outer_iterations(
         tmp_path, n_outer, measured):
-    """accurate is courant32's mesh and scheme with 8 outer iterations:
-    measured as written, not measured with the scheme's 4 forced back."""
+    """accurate is the courant scheme with 8 outer iterations (40 cells
+    across an orifice): measured as written, not measured with the
+    scheme's 4 forced back."""
     from silofoam import discretisation, silomesh
     case = tutorial_copy(tmp_path)
     path = os.path.join(case, "system", "siloDict")

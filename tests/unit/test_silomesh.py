@@ -234,6 +234,16 @@ def test_scheme_files(case_dir, lines, scheme, n_outer):
         assert "maxViscousNo" not in ctrl
         if scheme == "courant":         # maxCo sets dt; 0.025 is a cap
             assert ctrl["maxDeltaT"] == 0.025
+            # 0.25 on a uniform mesh (the 192-cell silo needs it), 0.5 on
+            # the graded presets (docs/numerics.md "Session 12")
+            assert ctrl["maxCo"] == ctrl["maxAlphaCo"] == (
+                0.25 if "cellsAcross" in lines else 0.5)
+            solvers = foamdict.read(os.path.join(
+                case_dir, "system", "fvSolution"))["solvers"]
+            assert solvers["U"]["relTol"] == 0.01
+            assert solvers["UFinal"]["relTol"] == 0
+            assert solvers["UFinal"]["tolerance"] == 1e-6
+            assert gp["transposeStabilisationFaces"] == "bulk"
         else:
             assert ctrl["maxDeltaT"] <= 0.0125
         assert pimple["consistent"] == "yes" and pimple["nCorrectors"] == 1
