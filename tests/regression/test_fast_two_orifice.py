@@ -9,16 +9,15 @@ intermediate outer iterations), run to t = 5 from rest and written each
 time unit.  Checks:
 - Q_hat over t in [1, 5] within 0.5 % of the reference 45.26, measured
   with this solver and these settings on 2026-12-19 in session 12
-  (45.25 with session 10's scheme; a
-  start-up window: a regression value, not the preset's flow rate,
-  docs/accuracy.md);
+  (45.25 with session 10's scheme; a start-up window: a regression
+  value, not the preset's flow rate, docs/accuracy.md);
 - the grain mass balance closes to 1e-6;
 - every step logs 4 outer iterations and the progress line reports each
   time unit with the same Q_hat as the grain volume (1 % over t = 4 ... 5);
 - siloOrificeProfile: both orifices give the same Janda fit (the silo is
-  mirror-symmetric; v0 to 1e-4, nu to a fifth of its standard error) and the profile's flux sum alpha v dx, averaged over
-  the written times, is within 2 % of the logged outlet flux at the same
-  times;
+  mirror-symmetric; v0 to 1e-4, nu to a fifth of its standard error)
+  and the profile's flux sum alpha v dx, averaged over the written
+  times, is within 2 % of the logged outlet flux at the same times;
 - siloWallLoads: the side-wall normal stress at the bottom lies between
   0.8 and 1.02 of lithostatic and the fit residual is below 10 %;
 - siloSnapshot writes its three PNGs and the .foam file.
