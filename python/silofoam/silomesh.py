@@ -66,7 +66,8 @@ A preset fixes the mesh, the time stepping and the face viscosity (its
 ``system/presetNumerics`` (included by constant/granularProperties).
 With ``cellsAcross`` or explicit graded entries the optional ``scheme``
 entry picks viscousLimit (default: the standard preset's controls),
-converged (the converged8 preset's) or courant (the fast preset's).
+converged (the converged8 preset's) or courant (the fast preset's, with
+maxCo UNIFORM_COURANT_MAXCO on a uniform mesh).
 Measured Q-hat and wall time of each preset: tutorials/silo/README.md.
 
 Run as ``python3 -m silofoam.silomesh CASE`` (the tutorials' Allrun does);

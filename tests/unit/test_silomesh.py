@@ -226,8 +226,8 @@ def test_scheme_files(case_dir, lines, scheme, n_outer):
     tutorial_with(case_dir, "twoOrifice", lines)
     silomesh.write_case_dicts(case_dir)
     ctrl = foamdict.read(os.path.join(case_dir, "system", "presetControls"))
-    pimple = foamdict.read(os.path.join(case_dir, "system",
-                                        "fvSolution"))["PIMPLE"]
+    solution = foamdict.read(os.path.join(case_dir, "system", "fvSolution"))
+    pimple = solution["PIMPLE"]
     gp = foamdict.read(os.path.join(case_dir, "constant",
                                     "granularProperties"))
     if scheme in ("converged", "courant"):
@@ -238,8 +238,7 @@ def test_scheme_files(case_dir, lines, scheme, n_outer):
             # the graded presets (docs/numerics.md "Session 12")
             assert ctrl["maxCo"] == ctrl["maxAlphaCo"] == (
                 0.25 if "cellsAcross" in lines else 0.5)
-            solvers = foamdict.read(os.path.join(
-                case_dir, "system", "fvSolution"))["solvers"]
+            solvers = solution["solvers"]
             assert solvers["U"]["relTol"] == 0.01
             assert solvers["UFinal"]["relTol"] == 0
             assert solvers["UFinal"]["tolerance"] == 1e-6
