@@ -50,7 +50,7 @@ OUT = os.path.join(ROOT, "docs")
 END, SKIP = 16.0, 8.0
 #: the development session a new result is recorded under (the table shows
 #: it: wall times from different sessions had different machine loads)
-SESSION = 12
+SESSION = 13
 
 GRADED = "bulkCellSize 3.125;\nrefinementMargin 9.375;\nexpansionRatio 1.15;\n"
 
@@ -77,8 +77,33 @@ CONFIGS = {
     "accurate": ("preset accurate;\n",
                  "courant n = 40, 8 outer iterations (preset accurate)"),
 }
-#: run by default (fine takes half an hour: --only fine)
-DEFAULT = [k for k in CONFIGS if k != "fine"]
+#: the accurate preset's scheme (8 outer iterations) at other orifice
+#: resolutions: its own Richardson series with accurate's 40 cells
+for _n in (20, 30):
+    CONFIGS["accurate%d" % _n] = (
+        "preset accurate;\norificeCells %d;\n" % _n,
+        "courant n = %d, 8 outer iterations" % _n)
+#: the uniform family's discretisation on graded meshes: the courant
+#: scheme with the linear face viscosity of the uniform presets (appended
+#: to presetNumerics after silomesh), at orifice resolutions no uniform
+#: mesh reaches (issue J: why the two families' Q0 differ)
+LINEAR = {"presetNumerics": "faceViscosity   linear;\n"}
+for _n in (16, 24, 32, 48):
+    CONFIGS["linear%d" % _n] = (
+        "orificeCells %d;\n" % _n + GRADED + "scheme courant;\n",
+        "linear face viscosity, courant n = %d" % _n, LINEAR)
+#: n = 32 at about the step that maxCo 0.5 sets at n = 48 (1259 steps
+#: against 652): the step's share of the 32 -> 48 increments
+DT32 = {"presetControls": "maxDeltaT       0.01;\n"}
+CONFIGS["linear32_dt0.01"] = (
+    CONFIGS["linear32"][0], "linear face viscosity, courant n = 32, "
+    "maxDeltaT 0.01", dict(LINEAR, **DT32))
+CONFIGS["courant32_dt0.01"] = ("preset courant32;\n",
+                               "courant n = 32, maxDeltaT 0.01", DT32)
+#: run by default: not fine (half an hour: --only fine) and not the
+#: studies above (--only linear16,...)
+DEFAULT = [k for k in CONFIGS if k != "fine" and len(CONFIGS[k]) == 2
+           and not k.startswith(("accurate2", "accurate3"))]
 SILOS = {2: "twoOrifice", 1: "singleOrifice"}
 
 
@@ -121,6 +146,11 @@ def run_case(case, orifices, name):
     start = time.monotonic()
     run_logged([sys.executable, "-m", "silofoam.silomesh", "."], case,
          "log.silomesh")
+    # entries that differ from the preset's or scheme's: the last wins
+    for preset_file, text in (CONFIGS[name][2] if len(CONFIGS[name]) > 2
+                              else {}).items():
+        with open(os.path.join(case, "system", preset_file), "a") as f:
+            f.write(text)
     run_logged(["blockMesh"], case, "log.blockMesh")
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
     run_logged(["setFields"], case, "log.setFields")
@@ -246,7 +276,8 @@ def plot(summary):
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     for silo, mine in summary.items():
         for family, marker in (("uniform", "s"), ("graded", "o"),
-                               ("converged", "^"), ("courant", "D")):
+                               ("converged", "^"), ("courant", "D"),
+                               ("linear", "v")):
             pts = [r for r in mine
                    if CONFIGS[r["name"]][1].startswith(family)]
             if pts:

@@ -2,13 +2,25 @@
 """The paper's flow-rate figures from the sweeps under run/sweeps.
 
     benchmarks/paper_figures.py [--out docs/figures] [--smoke]
+    benchmarks/paper_figures.py --preset accurate --pair fast [--run]
+        [--only SWEEP,...] [--jobs J] [-np N] [--emit-slurm]
 
 For each figure: the sweep directories it reads (run by silofoam.sweep, the
-command is in COMMANDS), a PNG in --out and a markdown table in
+command is in FIGURES), a PNG in --out and a markdown table in
 <out>/README.md.  A figure whose sweeps are missing is listed with the
 command that makes them.  Reads flowRate.json of each case; the swept value
 is the number in the case folder's name (separation_L, orificeWidth_W) or,
 for single flowing-start folders, its _L<value> suffix (default 18.75).
+
+Without --preset the sweeps are the standard preset's, in run/sweeps/<name>
+(the first folder of each curve is the name silofoam.sweep gives it).
+--preset P reads run/sweeps/P/<name> and writes docs/figures/P; --pair Q
+adds the same sweeps at preset Q (run/sweeps/Q/<name>) and gives each
+point an error bar from the pair (error_bar below).  --run first runs
+every missing case of both presets (--only: those sweeps), --jobs cases at
+a time, each on -np ranks; finished cases are kept, so it resumes.  It
+prints the wall time.  --emit-slurm writes each sweep's job-array script
+instead.
 """
 
 import argparse
@@ -24,6 +36,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SWEEPS = os.path.join(ROOT, "run", "sweeps")
 sys.path.insert(0, os.path.join(ROOT, "python"))
 
+from silofoam.silomesh import PRESETS  # noqa: E402
 from silofoam.sweep import beverloo_fit  # noqa: E402
 
 SWEEP = "python3 -m silofoam.sweep"
@@ -41,7 +54,7 @@ FIGURES = {
         ("low", ["dip_low"], SWEEP + " dip --friction low"),
         ("medium", ["dip_medium"], SWEEP + " dip"),
         ("high, from rest", ["dip_high"], SWEEP + " dip --friction high"),
-        ("high, flowing start", ["flowstart_high1*"],
+        ("high, flowing start", ["dip_high_flowing6", "flowstart_high1*"],
          SWEEP + " dip --friction high --flowing-start 6")]),
     "dip_wall_friction": (DIP, "Dip with Hele-Shaw wall friction", [
         ("F = 0", ["dip_medium"], SWEEP + " dip"),
@@ -58,7 +71,8 @@ FIGURES = {
         ("A = 0 (mu(I))", ["dip_medium"], SWEEP + " dip"),
         ("A = 0.25", ["dip_medium_A0.25_flowing6", "flowstart_A0.25"],
          SWEEP + " dip --nonlocal-A 0.25 --flowing-start 6"),
-        ("A = 0.5", ["flowstart_A0.5", "flowstart_A0.5_L*"],
+        ("A = 0.5", ["dip_medium_A0.5_flowing6", "flowstart_A0.5",
+                     "flowstart_A0.5_L*"],
          SWEEP + " dip --nonlocal-A 0.5 --flowing-start 6"),
         ("A = 1", ["dip_medium_A1_flowing6"],
          SWEEP + " dip --nonlocal-A 1 --flowing-start 6")]),
@@ -79,9 +93,38 @@ FIGURES = {
 }
 
 
-def points(folders):
-    """{value: Q_hat} from the sweep folders (globs under run/sweeps)."""
+def orifice_cells(preset):
+    """Cells across an orifice of W = 9.375 d at a preset (graded: its
+    orificeCells; uniform: cellsAcross W/siloWidth)."""
+    p = PRESETS[preset]
+    return (p["graded"]["orificeCells"] if "graded" in p
+            else p["cellsAcross"] * 9.375 / 150.0)
+
+
+def error_bar(q, q_pair, n, n_pair):
+    """Richardson's step from q (n cells across an orifice) to the grid
+    limit, from the pair q_pair (n_pair cells), first order assumed: the
+    larger of the orders measured on the tutorials' silos (1.0 and 1.85,
+    docs/accuracy.md), so the larger bar.  Signed: the limit is q + it."""
+    if not n > n_pair > 0:
+        raise ValueError("error_bar: n = %g must exceed n_pair = %g > 0"
+                         % (n, n_pair))
+    return (q - q_pair) / (n / n_pair - 1.0)
+
+
+def sweep_dir(folder, preset=None):
+    """run/sweeps/<folder> (the standard preset's sweeps) or
+    run/sweeps/<preset>/<folder>."""
+    return os.path.join(SWEEPS, folder) if preset is None else \
+        os.path.join(SWEEPS, preset, folder)
+
+
+def points(folders, preset=None):
+    """{value: Q_hat} from the sweep folders (globs under run/sweeps, or
+    only the first, under run/sweeps/<preset>)."""
     out = {}
+    if preset is not None:
+        folders = [os.path.join(preset, folders[0])]
     for pattern in folders:
         for top in sorted(glob.glob(os.path.join(SWEEPS, pattern))):
             single = os.path.join(top, "flowRate.json")
@@ -103,43 +146,69 @@ def points(folders):
     return dict(sorted(out.items()))
 
 
-def figure(name, spec, out):
+def figure(name, spec, out, preset=None, pair=None):
+    """The figure's PNG in out and its markdown lines.  With pair: each
+    point carries error_bar's step to the grid limit (table: +step)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     kind, title, curves = spec
     md, missing = ["## %s" % title, ""], []
-    data = [(label, points(folders), cmd) for label, folders, cmd in curves]
-    values = sorted({v for _, p, _ in data for v in p})
+    data = []
+    for label, folders, cmd in curves:
+        p = points(folders, preset)
+        bar = {}
+        if pair is not None and p:
+            q = points(folders, pair)
+            n, n_pair = orifice_cells(preset), orifice_cells(pair)
+            bar = {v: error_bar(p[v], q[v], n, n_pair) for v in p if v in q}
+        data.append((label, p, bar, cmd))
+    values = sorted({v for _, p, _, _ in data for v in p})
     if not values:
         return ["## %s" % title, "", "No sweeps yet: " + "; ".join(
-            "`%s`" % c for _, _, c in curves), ""]
+            "`%s`" % c for _, _, _, c in curves), ""]
     key = "L/d" if kind == DIP else "W/d"
     fit_col = kind == BEV
     md += ["| %s | " % key + " | ".join("%g" % v for v in values) + " |"
            + (" Beverloo fit, W ≥ %g d |" % FIT_WMIN if fit_col else ""),
            "|---|" + "---|" * (len(values) + fit_col)]
     fig, ax = plt.subplots(1, 2, figsize=(10.5, 4))
-    for label, p, cmd in data:
+    for label, p, bar, cmd in data:
         if not p:
             missing.append("`%s`" % cmd)
             continue
         md.append("| %s | " % label + " | ".join(
-            "%.2f" % p[v] if v in p else "" for v in values) + " |")
+            ("%.2f" % p[v] + (" %+.2f" % bar[v] if v in bar else ""))
+            if v in p else "" for v in values) + " |")
         x, q = np.array(list(p)), np.array(list(p.values()))
-        line, = ax[0].plot(x, q, "o-" if kind == DIP else "o", label=label)
+        e = np.array([bar.get(v, 0.0) for v in p])
+        # the bar spans the point and its Richardson limit
+        yerr = [np.clip(-e, 0, None), np.clip(e, 0, None)]
+        line = ax[0].errorbar(x, q, yerr=yerr if bar else None,
+                              fmt="o-" if kind == DIP else "o", capsize=2,
+                              label=label)[0]
         if kind == DIP:
             if 0.0 in p:
-                ax[1].plot(x, q / p[0.0], "o-", color=line.get_color())
+                r = q / p[0.0]
+                er = (q + e) / (p[0.0] + bar.get(0.0, 0.0)) - r
+                ax[1].errorbar(x, r, yerr=[np.clip(-er, 0, None),
+                                           np.clip(er, 0, None)]
+                               if bar else None, fmt="o-", capsize=2,
+                               color=line.get_color())
         elif (x >= FIT_WMIN).sum() >= 3:
-            C, dC, k, dk = beverloo_fit(x[x >= FIT_WMIN], q[x >= FIT_WMIN])
+            wide = x >= FIT_WMIN
+            C, dC, k, dk = beverloo_fit(x[wide], q[wide])
             ww = np.linspace(max(k, 0), x.max() * 1.05, 60)
             ax[0].plot(ww, C * (ww - k) ** 1.5, "-", lw=0.8,
                        color=line.get_color())
             ax[1].plot(x, q ** (2 / 3), "o", color=line.get_color())
             ax[1].plot(ww, (C * (ww - k) ** 1.5) ** (2 / 3), "-", lw=0.8,
                        color=line.get_color())
-            md[-1] += " C = %.3f ± %.3f, k = %.2f ± %.2f |" % (C, dC, k, dk)
+            md[-1] += " C = %.3f ± %.3f, k = %.2f ± %.2f" % (C, dC, k, dk)
+            if bar and all(v in bar for v in x[wide]):
+                C0, _, k0, _ = beverloo_fit(x[wide], (q + e)[wide])
+                md[-1] += "; at the limits C = %.3f, k = %.2f" % (C0, k0)
+            md[-1] += " |"
     ax[0].set_xlabel(key)
     ax[1].set_xlabel(key)
     ax[0].set_ylabel(r"$\hat Q$")
@@ -154,6 +223,223 @@ def figure(name, spec, out):
     if missing:
         md += ["Missing: " + "; ".join(missing), ""]
     return md
+
+
+def sweeps(only=None):
+    """{first folder: silofoam.sweep arguments} of every curve (only: those
+    folders)."""
+    out = {}
+    for _, _, curves in FIGURES.values():
+        for _, folders, cmd in curves:
+            if only is None or folders[0] in only:
+                out[folders[0]] = cmd.split()[3:]
+    return out
+
+
+def run_sweeps(a):
+    """--run: every missing case of the chosen sweeps at --preset (and
+    --pair), through silofoam.sweep (which keeps finished cases)."""
+    import time
+    from silofoam import sweep
+    only = a.only.split(",") if a.only else None
+    todo = sweeps(only)
+    if only and set(only) - set(todo):
+        raise SystemExit("paper_figures.py: --only %s: no such sweep; "
+                         "allowed: %s" % (sorted(set(only) - set(todo))[0],
+                                          ", ".join(sweeps())))
+    start = time.monotonic()
+    for preset in [a.preset] + ([a.pair] if a.pair else []):
+        for folder, args in todo.items():
+            argv = args + ["--preset", preset, "--dir",
+                           sweep_dir(folder, preset), "--jobs", str(a.jobs),
+                           "-np", str(a.np_)]
+            if a.emit_slurm:
+                argv.append("--emit-slurm")
+            print("paper_figures: %s at %s" % (folder, preset), flush=True)
+            if sweep.main(argv):
+                raise SystemExit("paper_figures.py: sweep %s at %s failed"
+                                 % (folder, preset))
+    print("paper_figures: wall time %.0f s" % (time.monotonic() - start))
+
+
+def measured(folder, preset, pair):
+    """({value: Q_hat}, {value: Richardson step}) of one sweep."""
+    p = points([folder], preset)
+    bar = {}
+    if pair is not None:
+        q = points([folder], pair)
+        bar = {v: error_bar(p[v], q[v], orifice_cells(preset),
+                            orifice_cells(pair)) for v in p if v in q}
+    return p, bar
+
+
+def claim_beverloo_k(preset, pair):
+    p, bar = measured("beverloo", preset, pair)
+    W = np.array([w for w in p if w >= FIT_WMIN])
+    if len(W) < 3:
+        return None
+    q = np.array([p[w] for w in W])
+    _, _, k, dk = beverloo_fit(W, q)
+    text = "k = %.2f ± %.2f d" % (k, dk)
+    if all(w in bar for w in W):
+        k0 = beverloo_fit(W, q + np.array([bar[w] for w in W]))[2]
+        text += ", %.2f d at the limits" % k0
+    return text, "disagree" if abs(k - 1.92) > 3 * dk else "agree"
+
+
+def _dip(folder, preset, pair):
+    """Depth of the dip: min over 0 < L < L_max of Q(L)/Q(L_max), with the
+    same ratio at the Richardson limits where the pair has the points."""
+    p, bar = measured(folder, preset, pair)
+    inner = [v for v in p if 0 < v < max(p)] if p else []
+    if len(inner) < 2:
+        return None
+    top = max(p)
+    L = min(inner, key=lambda v: p[v])
+    r = p[L] / p[top]
+    r0 = ((p[L] + bar[L]) / (p[top] + bar[top])
+          if L in bar and top in bar else None)
+    return L, r, r0
+
+
+def claim_dip_friction(preset, pair):
+    out, verdicts = [], []
+    for friction, dips in (("low", False), ("medium", True),
+                           ("high", True)):
+        d = _dip("dip_" + friction, preset, pair)
+        if d is None:
+            continue
+        L, r, r0 = d
+        out.append("%s: min Q̂(L)/Q̂(42.19) = %.3f at L = %g d%s" % (
+            friction, r, L, "" if r0 is None else " (%.3f at the limits)"
+            % r0))
+        verdicts.append((r < 1) == dips)
+    if not out:
+        return None
+    return "; ".join(out), ("agree" if all(verdicts) else "disagree") + (
+        "" if len(out) == 3 else " (%d of 3 frictions at this preset)"
+        % len(out))
+
+
+def claim_large_L(preset, pair):
+    p, bar = measured("dip_medium", preset, pair)
+    if 0.0 not in p or len(p) < 2:
+        return None
+    top = max(p)
+    r = p[top] / p[0.0]
+    text = "Q̂(%g)/Q̂(0) = %.3f" % (top, r)
+    if top in bar and 0.0 in bar:
+        text += " (%.3f at the limits)" % ((p[top] + bar[top])
+                                            / (p[0.0] + bar[0.0]))
+    single, _ = measured("beverloo", preset, pair)
+    if 9.375 in single and 18.75 in p:
+        text += "; Q̂(18.75)/(2 Q̂ of one orifice) = %.3f" % (
+            p[18.75] / (2 * single[9.375]))
+    return text, "disagree" if abs(r - 0.7) > 0.05 else "agree"
+
+
+#: The paper's claims: (claim, the paper's number, measurement at the
+#: chosen preset or None, (ours, verdict, reason) from the standard-preset
+#: studies of docs/ where the preset has no sweep, the reason of a
+#: disagreement)
+CLAIMS = [
+    ("Beverloo k ≈ 1.92 (single orifice, μ(I))", "k = 1.92 d (n = 8: "
+     "256 cells across the silo, 16 across W)", claim_beverloo_k,
+     ("standard: k = 1.85 ± 0.07 d", "agree at standard only"),
+     "k is a grid effect. On uniform meshes k ≈ 0.47 d + 1.19 Δx "
+     "(docs/accuracy.md), so the lip loses about one cell per edge; with "
+     "the lip resolved (graded meshes, harmonic face viscosity) k falls "
+     "to a few tenths of d. The paper's 1.92 d is 3.3 cells of its grid "
+     "(Δx = 0.59 d)."),
+    ("The dip appears for medium and high friction, not for low",
+     "low: monotone; medium and high: a minimum near L ≈ 5–10 d",
+     claim_dip_friction,
+     ("standard: low 57.25 at 42.19 d, no minimum below it (monotone); "
+      "medium min 0.955 at 4.69 d; high from rest creeps (3.6–6.7), "
+      "flowing start 35.4 at 4.69 d against 40.7 at 42.19 d",
+      "agree (standard)"), ""),
+    ("Hele-Shaw wall friction deepens the dip; the normalised large-L "
+     "value does not depend on F", "deeper dip as F grows; the same "
+     "Q̂(L)/Q̂(0) at large L", None,
+     ("standard, F = 1/30 (paper 0.5): min Q̂(L)/Q̂(42.19) = 0.737 at "
+      "2.34 d against 0.955 without; Q̂(42.19)/Q̂(0) = 1.24 against 0.59",
+      "agree on the dip, disagree on the large-L value"),
+     "F lowers the merged opening (L = 0) most: its outflow jet is the "
+     "fastest and the sink F·u is linear in u. Not run at the accurate "
+     "preset."),
+    ("Dilatancy φ_g = 0.2 lowers Q̂ by about 20 %", "−20 %", None,
+     ("standard: +4.2 % (49.52 against 47.52 at L = 18.75 d); between "
+      "the grid limits +0.5 ± 2.1 %; the paper's sign "
+      "(`divergenceSign paper`, graded8): the run compacts the lip and the "
+      "guard stops it at t = 0.66", "disagree"),
+     "The paper's source ∇·u = +(1/ρ)Dρ/Dt has the sign opposite to mass "
+     "conservation; siloFoam's default conserves grain mass, and the "
+     "paper's form destroys grains (60 % of the outflow per time unit, "
+     "docs/numerics.md \"The paper's sign\"). What the paper's code did "
+     "with its density cannot be reproduced from its text."),
+    ("Nonlocal A = 0.5 gives about half the flow rate, with a weaker dip",
+     "×0.5, shallower dip", None,
+     ("standard, g = 0 on walls: −14 % (40.77), between the grid limits "
+      "−14 ± 5 %; dip 0.891 at A = 0.5 against 0.955 (deeper); "
+      "`zeroGradient`/`local` walls remove the dip but take ≤ 6 % of Q̂",
+      "disagree"),
+     "No wall condition on g reproduces both (docs/numerics.md \"Nonlocal "
+     "fluidity\"); with ξ capped at 10 d the fluidity is pulled down only "
+     "near the walls. Not run at the accurate preset."),
+    ("The normalised large-L limit is about 0.7 (1/√2 from Beverloo with "
+     "k = 0)", "Q̂(L → ∞)/Q̂(0) ≈ 0.7", claim_large_L,
+     ("standard: Q̂(42.19)/Q̂(0) = 0.591", "disagree"),
+     "Beverloo gives 2 (W − k)^1.5/(2W − k)^1.5 = 0.70 for k ≈ 0.2 d, "
+     "but the merged 2W opening runs faster than that law of the single "
+     "W orifice predicts, while at L = 18.75 d each orifice gives about "
+     "what a single one does (the ratio to twice the single orifice)."),
+    ("The extended model (wall friction, dilatancy, nonlocal) is closer "
+     "to the experiments the paper cites", "qualitatively closer to "
+     "Fullard et al. (2019), amaranth", None,
+     ("not compared", "not tested"),
+     "The experimental flow rates are neither in the paper's text nor in "
+     "this repository."),
+    ("The kinematic model: one fitted B; μ(I) profiles flatter high in "
+     "the silo (plug flow)", "no number for B; flatter μ(I) profiles "
+     "above", None,
+     ("standard, t = 15: global B = 4.85 d (one orifice), 5.15 d (two); "
+      "B(y) grows from 1.4 d at 10 d to 9.6 d at 40 d; peak velocity "
+      "μ(I)/kinematic 0.74–0.88 from 40 d up", "agree"),
+     "A height-independent B does not fit: B(y) varies sevenfold "
+     "(tutorials/silo/README.md \"Kinematic model\")."),
+]
+
+
+def comparison(preset, pair, path):
+    """docs/paper-comparison.md: one row per claim, measured at preset
+    where its sweeps exist, otherwise the standard-preset studies."""
+    lines = ["<!-- generated by benchmarks/paper_figures.py -->",
+             "# The paper's claims against siloFoam", "",
+             "Measured rows: preset %s%s, from the sweeps of "
+             "docs/figures/%s (`benchmarks/paper_figures.py --preset %s%s "
+             "--run`). Rows marked *standard* come from the standard "
+             "preset's studies (uniform N = 128, 18–26 %% below the grid "
+             "limit; docs/figures/README.md, docs/accuracy.md, "
+             "docs/numerics.md) because their sweeps have not been run at "
+             "%s." % (preset, "" if pair is None else
+                      " with the Richardson step from the pair with " + pair,
+                      preset, preset, "" if pair is None else
+                      " --pair " + pair, preset), "",
+             "| claim | paper | siloFoam | verdict | why they differ |",
+             "|---|---|---|---|---|"]
+    for claim, paper, compute, standard, reason in CLAIMS:
+        got = compute(preset, pair) if compute else None
+        if got is None:
+            ours, verdict = standard
+            ours = "*%s*" % ours
+        else:
+            ours, verdict = got
+            ours = "%s: %s" % (preset, ours)
+        lines.append("| %s | %s | %s | %s | %s |"
+                     % (claim, paper, ours, verdict, reason))
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return lines
 
 
 def smoke_sweeps(args):
@@ -176,25 +462,71 @@ def smoke_sweeps(args):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="paper_figures.py")
-    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "figures"))
+    ap.add_argument("--out", default=None,
+                    help="default docs/figures (docs/figures/<preset>)")
+    ap.add_argument("--preset", choices=tuple(PRESETS), default=None,
+                    help="sweeps in run/sweeps/<preset> (default: the "
+                    "standard preset's, run/sweeps)")
+    ap.add_argument("--pair", choices=tuple(PRESETS), default=None,
+                    help="the coarser preset of the error bars")
+    ap.add_argument("--run", action="store_true",
+                    help="run the missing cases first (needs --preset)")
+    ap.add_argument("--only", default=None,
+                    help="--run: these sweeps (comma-separated)")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("-np", dest="np_", type=int, default=1)
+    ap.add_argument("--emit-slurm", action="store_true")
     ap.add_argument("--smoke", action="store_true",
                     help="two tiny sweeps of its own and their figures in "
                     "benchmarks/_work/smoke_paper_figures: a check that it "
                     "runs")
     a = ap.parse_args(argv)
+    if (a.run or a.pair) and a.preset is None:
+        ap.error("--run and --pair need --preset")
+    if a.pair and not orifice_cells(a.preset) > orifice_cells(a.pair):
+        ap.error("--pair %s: must have fewer orifice cells than --preset %s"
+                 % (a.pair, a.preset))
     if a.smoke:
         smoke_sweeps(a)
+    # the comparison goes to docs/ beside the default figures, or into
+    # an explicit --out
+    compare_to = os.path.join(a.out or os.path.join(ROOT, "docs"),
+                              "paper-comparison.md")
+    if a.out is None:
+        a.out = os.path.join(ROOT, "docs", "figures",
+                             *([a.preset] if a.preset else []))
+    if a.run:
+        run_sweeps(a)
+        if a.emit_slurm:
+            return 0
     os.makedirs(a.out, exist_ok=True)
+    if a.preset is None:
+        head = ("Standard preset (N = 128), t = 0 … 16, Q̂ fitted over "
+                "t ≥ 8 (t ≥ 10 for flowing starts); F in 1/d (the paper's "
+                "F/15, docs/units.md). Commands: tutorials/silo/README.md.")
+    else:
+        head = ("Preset %s (%g cells across an orifice), t = 0 … 16, Q̂ "
+                "fitted over t ≥ 8 (t ≥ 10 for flowing starts); F in 1/d "
+                "(the paper's F/15, docs/units.md)." % (
+                    a.preset, orifice_cells(a.preset)))
+        if a.pair:
+            head += (" Each Q̂ is followed by its Richardson step to the "
+                     "grid limit from the pair with preset %s (%g cells), "
+                     "first order assumed; the plots' bars span it."
+                     % (a.pair, orifice_cells(a.pair)))
+        head += (" Made by `benchmarks/paper_figures.py --preset %s%s "
+                 "--run`." % (a.preset, " --pair " + a.pair if a.pair
+                              else ""))
     md = ["<!-- generated by benchmarks/paper_figures.py -->",
           "# The paper's flow-rate figures, as siloFoam reproduces them", "",
-          "Standard preset (N = 128), t = 0 … 16, Q̂ fitted over t ≥ 8 "
-          "(t ≥ 10 for flowing starts); F in 1/d (the paper's F/15, "
-          "docs/units.md). Commands: tutorials/silo/README.md.", ""]
+          head, ""]
     for name, spec in FIGURES.items():
-        md += figure(name, spec, a.out)
+        md += figure(name, spec, a.out, a.preset, a.pair)
     with open(os.path.join(a.out, "README.md"), "w") as f:
         f.write("\n".join(md))
     print("\n".join(md))
+    if a.preset is not None:
+        print("\n".join(comparison(a.preset, a.pair, compare_to)))
     return 0
 
 

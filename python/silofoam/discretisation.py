@@ -88,6 +88,8 @@ def _why_not(case):
     if n == 2 and silo.get("separation") != SEPARATION:
         return "separation = %s, not the measured %s" % (
             silo.get("separation"), SEPARATION)
+    if "orificeCells" in silo:
+        return "orificeCells %s instead of the preset's" % silo["orificeCells"]
     if (n, silo.get("preset")) not in MEASURED:
         return "no measured preset (preset %s, %s orifices)" % (
             silo.get("preset", "none: cellsAcross"), n)

@@ -46,7 +46,9 @@ degrees (docs/numerics.md "The conical hopper"); silomesh says so when
 it writes one.
 
 Resolution: a ``preset`` name, an explicit uniform ``cellsAcross N``, or
-an explicit graded mesh (exactly one of the three):
+an explicit graded mesh (exactly one of the three; a graded preset may
+take ``orificeCells n`` beside it: its scheme and time stepping with n
+cells across each orifice, for a resolution pair):
 
 * uniform: square cells dx = siloWidth/cellsAcross everywhere;
 * graded (``orificeCells``, ``bulkCellSize``, ``refinementMargin``,
@@ -885,7 +887,10 @@ def resolution(d, source="siloDict"):
     controls and the preset's name ('custom' for explicit meshes)."""
     given = [k for k in ("preset", "cellsAcross") if k in d]
     graded = [k for k in GRADED_KEYS if k in d]
-    if graded:
+    # a graded preset with its orifice resolution changed (resolution
+    # pairs at one scheme): 'preset P; orificeCells n;'
+    override = "preset" in d and graded == ["orificeCells"]
+    if graded and not override:
         given.append("graded entries")
     if len(given) > 1:
         raise GeometryError("%s: give one of 'preset', 'cellsAcross' or the "
@@ -902,7 +907,18 @@ def resolution(d, source="siloDict"):
                                 "preset sets its scheme (%s); give 'scheme' "
                                 "only with cellsAcross or the graded entries"
                                 % (source, name, PRESETS[name]["scheme"]))
-        return dict(PRESETS[name], preset=name)
+        if not override:
+            return dict(PRESETS[name], preset=name)
+        if "graded" not in PRESETS[name]:
+            raise GeometryError("%s: entry 'orificeCells' with 'preset %s': "
+                                "only a graded preset's orifice cells can be "
+                                "changed (%s); %s is uniform" % (
+                                    source, name, ", ".join(
+                                        k for k, v in PRESETS.items()
+                                        if "graded" in v), name))
+        return dict(PRESETS[name], preset="%s, orificeCells %s" % (
+            name, d["orificeCells"]), graded=dict(
+                PRESETS[name]["graded"], orificeCells=d["orificeCells"]))
     scheme = d.get("scheme", "viscousLimit")
     if scheme not in SCHEMES:
         raise GeometryError("%s: entry 'scheme' = %r; allowed: %s"

@@ -118,6 +118,10 @@ def make_case(case, tutorial, key, value, args):
         _replace_line(silo, "preset", "cellsAcross     %d;" % args.cells)
     else:
         _edit(silo, "preset", args.preset)
+        if args.orifice_cells is not None:
+            _replace_line(silo, "preset", "preset          %s;\n"
+                          "orificeCells    %d;" % (args.preset,
+                                                   args.orifice_cells))
     _edit(os.path.join(case, "system", "controlDict"), "endTime",
           repr(args.end_time))
     tp = os.path.join(case, "constant", "transportProperties")
@@ -266,6 +270,9 @@ def main(argv=None):
     ap.add_argument("--preset", choices=tuple(PRESETS), default="standard")
     ap.add_argument("--cells", type=int, default=None,
                     help="cells across the silo instead of a preset")
+    ap.add_argument("--orifice-cells", type=int, default=None,
+                    metavar="n", help="the preset's scheme with n cells "
+                    "across each orifice (a resolution pair)")
     ap.add_argument("--end-time", type=float, default=16.0)
     ap.add_argument("--skip", type=float, default=None, metavar="T",
                     help="fit the flow rate over t >= T (default 8, or "
@@ -303,6 +310,10 @@ def main(argv=None):
         if not a.nonlocal_A:
             ap.error("--wall-fluidity needs --nonlocal-A > 0")
         name += "_wall" + a.wall_fluidity
+    if a.orifice_cells is not None:
+        if a.cells is not None:
+            ap.error("--orifice-cells with --cells: give one")
+        name += "_%s_n%d" % (a.preset, a.orifice_cells)
     if a.skip is not None and not 0 <= a.skip < a.end_time:
         ap.error("--skip %g: must lie in [0, end time = %g)"
                  % (a.skip, a.end_time))

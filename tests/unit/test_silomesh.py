@@ -207,6 +207,40 @@ def test_bad_scheme_is_refused(case_dir, lines, text):
     test_graded_dict_combinations_are_refused(case_dir, lines, text)
 
 
+@pytest.mark.parametrize("lines,text", [
+    ("preset standard;\norificeCells 20;\n",
+     "entry 'orificeCells' with 'preset standard': only a graded preset's"),
+    ("preset accurate;\norificeCells 20;\nbulkCellSize 3;\n",
+     "give one of 'preset', 'cellsAcross' or the graded entries"),
+    ("preset accurate;\norificeCells 20.5;\n",
+     "entry 'orificeCells' = 20.5 must be an integer >= 2"),
+])
+def test_bad_orifice_cells_override_is_refused(case_dir, lines, text):
+    test_graded_dict_combinations_are_refused(case_dir, lines, text)
+
+
+def test_orifice_cells_override_keeps_the_preset_scheme(case_dir):
+    """'preset accurate; orificeCells 20;': accurate's scheme, steps and
+    8 outer iterations on a 20-cell orifice (a resolution pair)."""
+    import os
+    from silofoam import foamdict, silomesh
+    tutorial_with(case_dir, "twoOrifice",
+                  "preset accurate;\norificeCells 20;\n")
+    g = silomesh.read_silo_dict(case_dir)
+    assert g.nW == 20 and g.dxOrifice == pytest.approx(9.375 / 20)
+    assert g.controls["graded"] == dict(silomesh.GRADED_PRESET,
+                                        orificeCells=20)
+    assert silomesh.PRESETS["accurate"]["graded"]["orificeCells"] == 40
+    silomesh.write_case_dicts(case_dir)
+    ctrl = foamdict.read(os.path.join(case_dir, "system", "presetControls"))
+    assert ctrl["maxCo"] == 0.5 and ctrl["maxDeltaT"] == 0.025
+    pimple = foamdict.read(os.path.join(case_dir, "system",
+                                        "fvSolution"))["PIMPLE"]
+    assert pimple["nOuterCorrectors"] == 8
+    assert "preset accurate, orificeCells 20" in open(os.path.join(
+        case_dir, "system", "presetSolution")).read()
+
+
 @pytest.mark.parametrize("lines,scheme,n_outer", [
     ("preset converged8;\n", "converged", 4),
     ("preset fast;\n", "courant", 4),

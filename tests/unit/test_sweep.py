@@ -69,6 +69,20 @@ def test_emit_slurm_sets_up_cases(tmp_path):
     assert tp["grains"]["muICoeffs"]["dmu"] == 0.58
 
 
+def test_orifice_cells_sets_up_a_resolution_pair(tmp_path):
+    """--orifice-cells: the preset's scheme with other orifice cells, in
+    a sweep folder of its own name; not with --cells."""
+    assert sweep.main(["beverloo", "--values", "9.375", "--preset",
+                       "accurate", "--orifice-cells", "20", "--emit-slurm",
+                       "--dir", str(tmp_path / "bev")]) == 0
+    silo = read(str(tmp_path / "bev" / "orificeWidth_9.375" / "system" /
+                    "siloDict"))
+    assert silo["preset"] == "accurate" and silo["orificeCells"] == 20
+    with pytest.raises(SystemExit):
+        sweep.main(["beverloo", "--cells", "128", "--orifice-cells", "20",
+                    "--emit-slurm", "--dir", str(tmp_path / "bad")])
+
+
 def test_extension_flags_set_up_cases(tmp_path):
     top = str(tmp_path / "dip")
     assert sweep.main(["dip", "--values", "18.75", "--dir", top,

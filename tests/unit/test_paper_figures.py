@@ -1,0 +1,99 @@
+"""benchmarks/paper_figures.py with a resolution pair: the error bars and
+the tables from synthetic sweep results (nothing is run)."""
+
+import json
+import os
+
+import pytest
+
+from conftest import benchmark_module
+
+figs = benchmark_module("paper_figures")
+
+
+def test_error_bar_is_first_order_richardson():
+    # Q = Q0 - c/n exactly: the step from n = 40 to the limit is c/40
+    q0, c = 62.0, 40.0
+    step = figs.error_bar(q0 - c / 40, q0 - c / 16, 40, 16)
+    assert step == pytest.approx(c / 40, rel=1e-12)
+    with pytest.raises(ValueError, match="must exceed"):
+        figs.error_bar(1.0, 2.0, 16, 40)
+
+
+def test_orifice_cells_of_the_presets():
+    assert figs.orifice_cells("accurate") == 40
+    assert figs.orifice_cells("fast") == 16
+    assert figs.orifice_cells("standard") == pytest.approx(8.0)
+
+
+def _write(top, preset, folder, key, values):
+    for v, q in values.items():
+        case = os.path.join(top, preset, folder, "%s_%g" % (key, v))
+        os.makedirs(case)
+        with open(os.path.join(case, "flowRate.json"), "w") as f:
+            json.dump({"Q_hat": q}, f)
+
+
+def test_pair_tables_carry_the_steps(tmp_path, monkeypatch):
+    monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
+    _write(str(tmp_path), "accurate", "dip_medium", "separation",
+           {0.0: 100.0, 18.75: 61.34})
+    _write(str(tmp_path), "fast", "dip_medium", "separation",
+           {0.0: 97.0, 18.75: 59.87})
+    spec = figs.FIGURES["dip_friction"]
+    md = figs.figure("dip_friction", spec, str(tmp_path), "accurate", "fast")
+    row = [l for l in md if l.startswith("| medium |")][0]
+    # (61.34 - 59.87) / (40/16 - 1) = 0.98; (100 - 97) / 1.5 = 2.00
+    assert "61.34 +0.98" in row and "100.00 +2.00" in row, row
+    assert any("Missing" in l and "--friction low" in l for l in md)
+    assert os.path.exists(str(tmp_path / "dip_friction.png"))
+
+
+def test_pair_beverloo_fit_at_the_limits(tmp_path, monkeypatch):
+    monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
+    W = (7.03125, 9.375, 14.0625, 18.75)
+    # accurate exactly on C (W - 0.5)^1.5 and fast 1.5 steps below it, so
+    # the limits lie on C (W - 0.5)^1.5 + step: the fit moves k down
+    acc = {w: 1.14 * (w - 0.5) ** 1.5 for w in W}
+    fast = {w: q - 1.5 * 0.02 * q for w, q in acc.items()}
+    _write(str(tmp_path), "accurate", "beverloo", "orificeWidth", acc)
+    _write(str(tmp_path), "fast", "beverloo", "orificeWidth", fast)
+    md = figs.figure("beverloo", figs.FIGURES["beverloo"], str(tmp_path),
+                     "accurate", "fast")
+    row = [l for l in md if l.startswith("| mu(I), medium friction |")][0]
+    assert "C = 1.140 ± 0.000, k = 0.50 ± 0.00" in row, row
+    # limits 1.02 x accurate: C 2 % larger, k unchanged
+    assert "at the limits C = 1.163, k = 0.50" in row, row
+
+
+def test_run_refuses_an_unknown_sweep():
+    with pytest.raises(SystemExit) as err:
+        figs.main(["--preset", "accurate", "--run", "--only", "nosuch"])
+    assert "--only nosuch: no such sweep" in str(err.value)
+
+
+def test_comparison_measures_what_it_has(tmp_path, monkeypatch):
+    """Claims with sweeps at the preset are measured (with the pair's
+    limits); the others fall back to the standard-preset text, marked."""
+    monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
+    acc = {0.0: 100.0, 4.6875: 55.0, 18.75: 61.0, 42.1875: 62.0}
+    fast = {v: q - 1.5 for v, q in acc.items()}   # every step +1.0
+    _write(str(tmp_path), "accurate", "dip_medium", "separation", acc)
+    _write(str(tmp_path), "fast", "dip_medium", "separation", fast)
+    _write(str(tmp_path), "accurate", "dip_low", "separation",
+           {0.0: 100.0, 4.6875: 70.0, 18.75: 66.0, 42.1875: 65.0})
+    path = str(tmp_path / "paper-comparison.md")
+    lines = figs.comparison("accurate", "fast", path)
+    assert open(path).read().splitlines() == lines
+    dip = [l for l in lines if l.startswith("| The dip appears")][0]
+    # low: no minimum below Q(42.19) (66/65 > 1); medium: 55/62
+    assert "low: min Q̂(L)/Q̂(42.19) = 1.015 at L = 18.75 d" in dip, dip
+    assert "medium: min Q̂(L)/Q̂(42.19) = 0.887 at L = 4.6875 d " \
+        "(0.889 at the limits)" in dip, dip
+    assert "| agree (2 of 3 frictions at this preset) |" in dip, dip
+    large = [l for l in lines if l.startswith("| The normalised")][0]
+    assert "accurate: Q̂(42.1875)/Q̂(0) = 0.620 (0.624 at the limits)" \
+        in large, large
+    assert "| disagree |" in large
+    bev = [l for l in lines if l.startswith("| Beverloo k")][0]
+    assert "*standard: k = 1.85" in bev, bev
