@@ -79,10 +79,15 @@ CONFIGS = {
 }
 #: the accurate preset's scheme (8 outer iterations) at other orifice
 #: resolutions: its own Richardson series with accurate's 40 cells
-for _n in (20, 30):
+for _n in (20, 30, 60):
     CONFIGS["accurate%d" % _n] = (
         "preset accurate;\norificeCells %d;\n" % _n,
         "courant n = %d, 8 outer iterations" % _n)
+#: 60 cells with 16 outer iterations: is the 60-cell level's drop the
+#: fixed outer-iteration count's?
+CONFIGS["accurate60_outer16"] = (
+    CONFIGS["accurate60"][0], "courant n = 60, 16 outer iterations",
+    {"presetSolution": "nOuterCorrectors 16;\n"})
 #: the uniform family's discretisation on graded meshes: the courant
 #: scheme with the linear face viscosity of the uniform presets (appended
 #: to presetNumerics after silomesh), at orifice resolutions no uniform
@@ -103,7 +108,7 @@ CONFIGS["courant32_dt0.01"] = ("preset courant32;\n",
 #: run by default: not fine (half an hour: --only fine) and not the
 #: studies above (--only linear16,...)
 DEFAULT = [k for k in CONFIGS if k != "fine" and len(CONFIGS[k]) == 2
-           and not k.startswith(("accurate2", "accurate3"))]
+           and not re.match(r"accurate\d", k)]
 SILOS = {2: "twoOrifice", 1: "singleOrifice"}
 
 

@@ -3,7 +3,7 @@
 
     benchmarks/paper_figures.py [--out docs/figures] [--smoke]
     benchmarks/paper_figures.py --preset accurate --pair fast [--run]
-        [--only SWEEP,...] [--jobs J] [-np N] [--emit-slurm]
+        [--only SWEEP,...] [--values V,...] [--jobs J] [-np N] [--emit-slurm]
 
 For each figure: the sweep directories it reads (run by silofoam.sweep, the
 command is in FIGURES), a PNG in --out and a markdown table in
@@ -12,9 +12,10 @@ command that makes them.  Reads flowRate.json of each case; the swept value
 is the number in the case folder's name (separation_L, orificeWidth_W) or,
 for single flowing-start folders, its _L<value> suffix (default 18.75).
 
-Without --preset the sweeps are the standard preset's, in run/sweeps/<name>
-(the first folder of each curve is the name silofoam.sweep gives it).
---preset P reads run/sweeps/P/<name> and writes docs/figures/P; --pair Q
+Without --preset the sweeps are the standard preset's, in run/sweeps (the
+folders of each curve, globs of earlier sessions' names included).
+--preset P reads only the first folder of each curve, run/sweeps/P/<name>,
+and writes docs/figures/P and docs/paper-comparison.md; --pair Q
 adds the same sweeps at preset Q (run/sweeps/Q/<name>) and gives each
 point an error bar from the pair (error_bar below).  --run first runs
 every missing case of both presets (--only: those sweeps), --jobs cases at
@@ -104,8 +105,9 @@ def orifice_cells(preset):
 def error_bar(q, q_pair, n, n_pair):
     """Richardson's step from q (n cells across an orifice) to the grid
     limit, from the pair q_pair (n_pair cells), first order assumed: the
-    larger of the orders measured on the tutorials' silos (1.0 and 1.85,
-    docs/accuracy.md), so the larger bar.  Signed: the limit is q + it."""
+    lower of the orders measured on the tutorials' silos (1.0 and 1.85,
+    docs/accuracy.md), which gives the larger step.  Signed: the limit is
+    q + it."""
     if not n > n_pair > 0:
         raise ValueError("error_bar: n = %g must exceed n_pair = %g > 0"
                          % (n, n_pair))
@@ -253,6 +255,8 @@ def run_sweeps(a):
             argv = args + ["--preset", preset, "--dir",
                            sweep_dir(folder, preset), "--jobs", str(a.jobs),
                            "-np", str(a.np_)]
+            if a.values:
+                argv += ["--values", a.values]
             if a.emit_slurm:
                 argv.append("--emit-slurm")
             print("paper_figures: %s at %s" % (folder, preset), flush=True)
@@ -284,12 +288,13 @@ def claim_beverloo_k(preset, pair):
     if all(w in bar for w in W):
         k0 = beverloo_fit(W, q + np.array([bar[w] for w in W]))[2]
         text += ", %.2f d at the limits" % k0
-    return text, "disagree" if abs(k - 1.92) > 3 * dk else "agree"
+    return text, "disagree" if abs(k - 1.92) > 3 * dk else "agree", None
 
 
 def _dip(folder, preset, pair):
-    """Depth of the dip: min over 0 < L < L_max of Q(L)/Q(L_max), with the
-    same ratio at the Richardson limits where the pair has the points."""
+    """Depth of the dip: (L, min over 0 < L < L_max of Q(L)/Q(L_max), the
+    same ratio at the Richardson limits where the pair has the points,
+    L_max)."""
     p, bar = measured(folder, preset, pair)
     inner = [v for v in p if 0 < v < max(p)] if p else []
     if len(inner) < 2:
@@ -299,26 +304,37 @@ def _dip(folder, preset, pair):
     r = p[L] / p[top]
     r0 = ((p[L] + bar[L]) / (p[top] + bar[top])
           if L in bar and top in bar else None)
-    return L, r, r0
+    return L, r, r0, top
+
+
+#: the standard preset's dips (docs/figures/README.md), for the frictions
+#: without a sweep at the chosen preset
+STANDARD_DIP = {"low": "no minimum (57.30 at 18.75 d, 57.25 at 42.19 d)",
+                "medium": "0.955 at 4.69 d",
+                "high": "creeps from rest (3.6–6.7); from a flowing start "
+                        "0.87 at 4.69 d"}
 
 
 def claim_dip_friction(preset, pair):
-    out, verdicts = [], []
+    out, verdicts, standard = [], [], []
     for friction, dips in (("low", False), ("medium", True),
                            ("high", True)):
         d = _dip("dip_" + friction, preset, pair)
         if d is None:
+            standard.append("%s %s" % (friction, STANDARD_DIP[friction]))
             continue
-        L, r, r0 = d
-        out.append("%s: min Q̂(L)/Q̂(42.19) = %.3f at L = %g d%s" % (
-            friction, r, L, "" if r0 is None else " (%.3f at the limits)"
-            % r0))
+        L, r, r0, top = d
+        out.append("%s: min Q̂(L)/Q̂(%g) = %.3f at L = %g d%s" % (
+            friction, top, r, L, "" if r0 is None else
+            " (%.3f at the limits)" % r0))
         verdicts.append((r < 1) == dips)
     if not out:
         return None
+    if standard:
+        out.append("*standard: %s*" % "; ".join(standard))
     return "; ".join(out), ("agree" if all(verdicts) else "disagree") + (
-        "" if len(out) == 3 else " (%d of 3 frictions at this preset)"
-        % len(out))
+        "" if not standard else " (%d of 3 frictions at this preset)"
+        % len(verdicts)), None
 
 
 def claim_large_L(preset, pair):
@@ -335,7 +351,14 @@ def claim_large_L(preset, pair):
     if 9.375 in single and 18.75 in p:
         text += "; Q̂(18.75)/(2 Q̂ of one orifice) = %.3f" % (
             p[18.75] / (2 * single[9.375]))
-    return text, "disagree" if abs(r - 0.7) > 0.05 else "agree"
+    if abs(r - 0.7) > 0.05:
+        return text, "disagree", None
+    return text, "agree", (
+        "At the standard preset the ratio is 0.591: the merged 2W opening "
+        "has twice the cells of each W orifice, so the grid costs it less "
+        "(its ratio to L = 28 d falls with N, docs/accuracy.md \"How the "
+        "compared answers depend on the grid\"); resolved, the paper's "
+        "1/√2 holds.")
 
 
 #: The paper's claims: (claim, the paper's number, measurement at the
@@ -433,8 +456,9 @@ def comparison(preset, pair, path):
             ours, verdict = standard
             ours = "*%s*" % ours
         else:
-            ours, verdict = got
+            ours, verdict, measured_reason = got
             ours = "%s: %s" % (preset, ours)
+            reason = measured_reason or reason
         lines.append("| %s | %s | %s | %s | %s |"
                      % (claim, paper, ours, verdict, reason))
     with open(path, "w") as f:
@@ -473,6 +497,9 @@ def main(argv=None):
                     help="run the missing cases first (needs --preset)")
     ap.add_argument("--only", default=None,
                     help="--run: these sweeps (comma-separated)")
+    ap.add_argument("--values", default=None,
+                    help="--run: these values of each sweep only (its "
+                    "defaults otherwise)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("-np", dest="np_", type=int, default=1)
     ap.add_argument("--emit-slurm", action="store_true")

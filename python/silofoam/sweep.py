@@ -10,6 +10,8 @@ run/sweeps/<name>); cases run concurrently, --jobs at a time (default: the
 number of cores, each case serial unless -np is given), with a progress
 line. A case with flowRate.json is finished and is not run again (resume).
 --emit-slurm writes a Slurm job-array script instead of running.
+--orifice-cells n: the --preset's scheme with n cells across each orifice
+(siloDict 'preset P; orificeCells n;'), for a resolution pair.
 
 --flowing-start T: bistable settings (nonlocal fluidity, high friction,
 strong wall friction) stay on a creeping branch when started from rest.

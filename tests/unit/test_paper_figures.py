@@ -87,8 +87,8 @@ def test_comparison_measures_what_it_has(tmp_path, monkeypatch):
     assert open(path).read().splitlines() == lines
     dip = [l for l in lines if l.startswith("| The dip appears")][0]
     # low: no minimum below Q(42.19) (66/65 > 1); medium: 55/62
-    assert "low: min Q̂(L)/Q̂(42.19) = 1.015 at L = 18.75 d" in dip, dip
-    assert "medium: min Q̂(L)/Q̂(42.19) = 0.887 at L = 4.6875 d " \
+    assert "low: min Q̂(L)/Q̂(42.1875) = 1.015 at L = 18.75 d" in dip, dip
+    assert "medium: min Q̂(L)/Q̂(42.1875) = 0.887 at L = 4.6875 d " \
         "(0.889 at the limits)" in dip, dip
     assert "| agree (2 of 3 frictions at this preset) |" in dip, dip
     large = [l for l in lines if l.startswith("| The normalised")][0]
