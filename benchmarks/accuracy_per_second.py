@@ -27,6 +27,12 @@ scheme (the same with the zero wall traction of the transpose term, no
 time-derivative flux correction and dt by maxCo up to 0.025; presets
 fast, courant32 and courant48; accurate is 40 orifice cells with 8
 outer iterations; docs/numerics.md "Session 10" to "Session 12").
+Studies, run only with --only (docs/accuracy.md "The families' limits",
+docs/numerics.md "Session 13"): linear16 … linear48 (the uniform presets'
+linear face viscosity on graded meshes), accurate20/30/60 (accurate's
+scheme at other orifice cells), accurate60_outer16 and the maxDeltaT 0.01
+checks at 32 cells; their entries that differ from the preset's are
+appended to its files after silomesh.
 
 --smoke: one graded case of 4 orifice cells to t = 1 (fit over
 t >= 0.5) in benchmarks/_work/smoke_accuracy_per_second, table there.

@@ -118,12 +118,12 @@ def make_case(case, tutorial, key, value, args):
     silo = os.path.join(case, "system", "siloDict")
     if args.cells is not None:
         _replace_line(silo, "preset", "cellsAcross     %d;" % args.cells)
+    elif args.orifice_cells is not None:
+        _replace_line(silo, "preset", "preset          %s;\n"
+                      "orificeCells    %d;" % (args.preset,
+                                               args.orifice_cells))
     else:
         _edit(silo, "preset", args.preset)
-        if args.orifice_cells is not None:
-            _replace_line(silo, "preset", "preset          %s;\n"
-                          "orificeCells    %d;" % (args.preset,
-                                                   args.orifice_cells))
     _edit(os.path.join(case, "system", "controlDict"), "endTime",
           repr(args.end_time))
     tp = os.path.join(case, "constant", "transportProperties")
