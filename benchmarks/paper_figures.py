@@ -315,6 +315,11 @@ STANDARD_DIP = {"low": "no minimum (57.30 at 18.75 d, 57.25 at 42.19 d)",
                         "0.87 at 4.69 d"}
 
 
+#: a dip is a minimum at least this far below Q(L_max) (the paper: low
+#: friction "does not dip significantly")
+DIP_DEPTH = 0.02
+
+
 def claim_dip_friction(preset, pair):
     out, verdicts, standard = [], [], []
     for friction, dips in (("low", False), ("medium", True),
@@ -327,14 +332,17 @@ def claim_dip_friction(preset, pair):
         out.append("%s: min Q̂(L)/Q̂(%g) = %.3f at L = %g d%s" % (
             friction, top, r, L, "" if r0 is None else
             " (%.3f at the limits)" % r0))
-        verdicts.append((r < 1) == dips)
+        verdicts.append((r < 1 - DIP_DEPTH) == dips)
     if not out:
         return None
     if standard:
         out.append("*standard: %s*" % "; ".join(standard))
     return "; ".join(out), ("agree" if all(verdicts) else "disagree") + (
         "" if not standard else " (%d of 3 frictions at this preset)"
-        % len(verdicts)), None
+        % len(verdicts)), (
+        "A dip counts when its minimum is at least %g %% below Q̂(L_max) "
+        "(the paper: low friction \"does not dip significantly\")."
+        % (100 * DIP_DEPTH))
 
 
 def claim_large_L(preset, pair):

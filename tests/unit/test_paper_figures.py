@@ -81,13 +81,15 @@ def test_comparison_measures_what_it_has(tmp_path, monkeypatch):
     _write(str(tmp_path), "accurate", "dip_medium", "separation", acc)
     _write(str(tmp_path), "fast", "dip_medium", "separation", fast)
     _write(str(tmp_path), "accurate", "dip_low", "separation",
-           {0.0: 100.0, 4.6875: 70.0, 18.75: 66.0, 42.1875: 65.0})
+           {0.0: 100.0, 4.6875: 70.0, 18.75: 64.5, 42.1875: 65.0})
     path = str(tmp_path / "paper-comparison.md")
     lines = figs.comparison("accurate", "fast", path)
     assert open(path).read().splitlines() == lines
     dip = [l for l in lines if l.startswith("| The dip appears")][0]
-    # low: no minimum below Q(42.19) (66/65 > 1); medium: 55/62
-    assert "low: min Q̂(L)/Q̂(42.1875) = 1.015 at L = 18.75 d" in dip, dip
+    # low: a minimum 0.8 % below Q(42.19), less than DIP_DEPTH, so no
+    # dip (as the paper says); medium: 55/62, a dip
+    assert figs.DIP_DEPTH == 0.02
+    assert "low: min Q̂(L)/Q̂(42.1875) = 0.992 at L = 18.75 d" in dip, dip
     assert "medium: min Q̂(L)/Q̂(42.1875) = 0.887 at L = 4.6875 d " \
         "(0.889 at the limits)" in dip, dip
     assert "| agree (2 of 3 frictions at this preset) |" in dip, dip
