@@ -456,7 +456,8 @@ def comparison(preset, pair, path):
                       " with the Richardson step from the pair with " + pair,
                       preset, preset, "" if pair is None else
                       " --pair " + pair, preset), "",
-             "| claim | paper | siloFoam | verdict | why they differ |",
+             "| claim | paper | siloFoam | verdict "
+             "| why they differ, or a note |",
              "|---|---|---|---|---|"]
     for claim, paper, compute, standard, reason in CLAIMS:
         got = compute(preset, pair) if compute else None
