@@ -148,6 +148,18 @@ def points(folders, preset=None):
     return dict(sorted(out.items()))
 
 
+def measured(folders, preset, pair):
+    """({value: Q_hat}, {value: Richardson step}) of one curve's sweep
+    folders (points); no steps without a pair."""
+    p = points(folders, preset)
+    bar = {}
+    if pair is not None and p:
+        q = points(folders, pair)
+        bar = {v: error_bar(p[v], q[v], orifice_cells(preset),
+                            orifice_cells(pair)) for v in p if v in q}
+    return p, bar
+
+
 def figure(name, spec, out, preset=None, pair=None):
     """The figure's PNG in out and its markdown lines.  With pair: each
     point carries error_bar's step to the grid limit (table: +step)."""
@@ -156,15 +168,8 @@ def figure(name, spec, out, preset=None, pair=None):
     import matplotlib.pyplot as plt
     kind, title, curves = spec
     md, missing = ["## %s" % title, ""], []
-    data = []
-    for label, folders, cmd in curves:
-        p = points(folders, preset)
-        bar = {}
-        if pair is not None and p:
-            q = points(folders, pair)
-            n, n_pair = orifice_cells(preset), orifice_cells(pair)
-            bar = {v: error_bar(p[v], q[v], n, n_pair) for v in p if v in q}
-        data.append((label, p, bar, cmd))
+    data = [(label,) + measured(folders, preset, pair) + (cmd,)
+            for label, folders, cmd in curves]
     values = sorted({v for _, p, _, _ in data for v in p})
     if not values:
         return ["## %s" % title, "", "No sweeps yet: " + "; ".join(
@@ -266,19 +271,8 @@ def run_sweeps(a):
     print("paper_figures: wall time %.0f s" % (time.monotonic() - start))
 
 
-def measured(folder, preset, pair):
-    """({value: Q_hat}, {value: Richardson step}) of one sweep."""
-    p = points([folder], preset)
-    bar = {}
-    if pair is not None:
-        q = points([folder], pair)
-        bar = {v: error_bar(p[v], q[v], orifice_cells(preset),
-                            orifice_cells(pair)) for v in p if v in q}
-    return p, bar
-
-
 def claim_beverloo_k(preset, pair):
-    p, bar = measured("beverloo", preset, pair)
+    p, bar = measured(["beverloo"], preset, pair)
     W = np.array([w for w in p if w >= FIT_WMIN])
     if len(W) < 3:
         return None
@@ -291,11 +285,11 @@ def claim_beverloo_k(preset, pair):
     return text, "disagree" if abs(k - 1.92) > 3 * dk else "agree", None
 
 
-def _dip(folder, preset, pair):
+def _dip(folders, preset, pair):
     """Depth of the dip: (L, min over 0 < L < L_max of Q(L)/Q(L_max), the
     same ratio at the Richardson limits where the pair has the points,
     L_max)."""
-    p, bar = measured(folder, preset, pair)
+    p, bar = measured(folders, preset, pair)
     inner = [v for v in p if 0 < v < max(p)] if p else []
     if len(inner) < 2:
         return None
@@ -324,7 +318,7 @@ def claim_dip_friction(preset, pair):
     out, verdicts, standard = [], [], []
     for friction, dips in (("low", False), ("medium", True),
                            ("high", True)):
-        d = _dip("dip_" + friction, preset, pair)
+        d = _dip(["dip_" + friction], preset, pair)
         if d is None:
             standard.append("%s %s" % (friction, STANDARD_DIP[friction]))
             continue
@@ -346,7 +340,7 @@ def claim_dip_friction(preset, pair):
 
 
 def claim_large_L(preset, pair):
-    p, bar = measured("dip_medium", preset, pair)
+    p, bar = measured(["dip_medium"], preset, pair)
     if 0.0 not in p or len(p) < 2:
         return None
     top = max(p)
@@ -355,7 +349,7 @@ def claim_large_L(preset, pair):
     if top in bar and 0.0 in bar:
         text += " (%.3f at the limits)" % ((p[top] + bar[top])
                                             / (p[0.0] + bar[0.0]))
-    single, _ = measured("beverloo", preset, pair)
+    single, _ = measured(["beverloo"], preset, pair)
     if 9.375 in single and 18.75 in p:
         text += "; Q̂(18.75)/(2 Q̂ of one orifice) = %.3f" % (
             p[18.75] / (2 * single[9.375]))
