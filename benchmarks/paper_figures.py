@@ -363,6 +363,87 @@ def claim_large_L(preset, pair):
         "1/√2 holds.")
 
 
+def _relative(folders, base, preset, pair):
+    """{L: (Q̂/Q̂_base, the same at the Richardson limits or None)} where
+    both curves have the point."""
+    p, bar = measured(folders, preset, pair)
+    b, bbar = measured(base, preset, pair)
+    return {v: (p[v] / b[v], (p[v] + bar[v]) / (b[v] + bbar[v])
+                if v in bar and v in bbar else None)
+            for v in p if v in b}
+
+
+def _percent(rel):
+    return ", ".join("%+.1f %% at L = %g d%s" % (
+        100 * (r - 1), v, "" if r0 is None else
+        " (%+.1f %% at the limits)" % (100 * (r0 - 1)))
+        for v, (r, r0) in rel.items())
+
+
+#: the half-width of "about" in the paper's relative claims (-20 %, half)
+ABOUT = 0.05
+#: the normalised large-L value counts as unchanged within this share
+SAME_LARGE_L = 0.05
+
+
+def claim_wall_friction(preset, pair):
+    F, base = "dip_medium_F0.0333", "dip_medium"
+    dF, d0 = _dip([F], preset, pair), _dip([base], preset, pair)
+    pF, _ = measured([F], preset, pair)
+    p0, _ = measured([base], preset, pair)
+    if dF is None or d0 is None or 0.0 not in pF or 0.0 not in p0:
+        return None
+    topF, top0 = max(pF), max(p0)
+    large = pF[topF] / pF[0.0], p0[top0] / p0[0.0]
+    text = ("F = 1/30: min Q̂(L)/Q̂(%g) = %.3f at L = %g d%s, against %.3f "
+            "at %g d without; Q̂(%g)/Q̂(0) = %.3f against %.3f" % (
+                dF[3], dF[1], dF[0], "" if dF[2] is None else
+                " (%.3f at the limits)" % dF[2], d0[1], d0[0], topF,
+                large[0], large[1]))
+    deeper = dF[1] < d0[1]
+    same = abs(large[0] / large[1] - 1) <= SAME_LARGE_L
+    verdict = ("agree" if deeper and same else
+               "%s on the dip, %s on the large-L value" % (
+                   "agree" if deeper else "disagree",
+                   "agree" if same else "disagree"))
+    return text, verdict, None
+
+
+def claim_dilatancy(preset, pair):
+    rel = _relative(["dip_medium_phiG0.2"], ["dip_medium"], preset, pair)
+    if not rel:
+        return None
+    ok = all(abs(r - 0.8) <= ABOUT for r, _ in rel.values())
+    return ("φ_g = 0.2 against φ_g = 0: " + _percent(rel),
+            "agree" if ok else "disagree", None)
+
+
+def claim_nonlocal(preset, pair):
+    A, base = "dip_medium_A0.5_flowing6", "dip_medium"
+    rel = _relative([A], [base], preset, pair)
+    if not rel:
+        return None
+    half = all(abs(r - 0.5) <= ABOUT for r, _ in rel.values())
+    text = "A = 0.5 against μ(I): " + _percent(rel)
+    verdict = "%s on the factor" % ("agree" if half else "disagree")
+    pA, _ = measured([A], preset, pair)
+    p0, _ = measured([base], preset, pair)
+    common = sorted(v for v in pA if v in p0)
+    inner = [v for v in common if 0 < v < common[-1]]
+    if len(inner) >= 2:
+        # the dip depths over the same separations
+        rA = min(pA[v] for v in inner) / pA[common[-1]]
+        r0 = min(p0[v] for v in inner) / p0[common[-1]]
+        text += ("; min Q̂(L)/Q̂(%g) over L = %s d: %.3f against %.3f "
+                 "for μ(I)" % (common[-1], ", ".join("%g" % v
+                                                      for v in inner),
+                               rA, r0))
+        verdict += ", %s on the dip (%s)" % (
+            "agree" if rA > r0 else "disagree",
+            "shallower" if rA > r0 else "deeper")
+    return text, verdict, None
+
+
 #: The paper's claims: (claim, the paper's number, measurement at the
 #: chosen preset or None, (ours, verdict, reason) from the standard-preset
 #: studies of docs/ where the preset has no sweep, the reason of a
@@ -385,14 +466,15 @@ CLAIMS = [
       "agree (standard)"), ""),
     ("Hele-Shaw wall friction deepens the dip; the normalised large-L "
      "value does not depend on F", "deeper dip as F grows; the same "
-     "Q̂(L)/Q̂(0) at large L", None,
+     "Q̂(L)/Q̂(0) at large L", claim_wall_friction,
      ("standard, F = 1/30 (paper 0.5): min Q̂(L)/Q̂(42.19) = 0.737 at "
       "2.34 d against 0.955 without; Q̂(42.19)/Q̂(0) = 1.24 against 0.59",
       "agree on the dip, disagree on the large-L value"),
      "F lowers the merged opening (L = 0) most: its outflow jet is the "
      "fastest and the sink F·u is linear in u. Not run at the accurate "
      "preset."),
-    ("Dilatancy φ_g = 0.2 lowers Q̂ by about 20 %", "−20 %", None,
+    ("Dilatancy φ_g = 0.2 lowers Q̂ by about 20 %", "−20 %",
+     claim_dilatancy,
      ("standard: +4.2 % (49.52 against 47.52 at L = 18.75 d); between "
       "the grid limits +0.5 ± 2.1 %; the paper's sign "
       "(`divergenceSign paper`, graded8): the run compacts the lip and the "
@@ -403,7 +485,7 @@ CLAIMS = [
      "docs/numerics.md \"The paper's sign\"). What the paper's code did "
      "with its density cannot be reproduced from its text."),
     ("Nonlocal A = 0.5 gives about half the flow rate, with a weaker dip",
-     "×0.5, shallower dip", None,
+     "×0.5, shallower dip", claim_nonlocal,
      ("standard, g = 0 on walls: −14 % (40.77), between the grid limits "
       "−14 ± 5 %; dip 0.891 at A = 0.5 against 0.955 (deeper); "
       "`zeroGradient`/`local` walls remove the dip but take ≤ 6 % of Q̂",

@@ -80,6 +80,7 @@ import math
 import os
 import sys
 
+from .conemesh import cone_grid, hopper_msh
 from .foamdict import FoamDictError, read
 
 __all__ = ["SiloGeometry", "GeometryError", "read_silo_dict", "write_case_dicts",
@@ -106,6 +107,9 @@ KEYS = {
     "hopperHalfAngle": "geometry axisymmetric: a conical hopper of this "
                        "half-angle from the axis (degrees, 5 ... 60) "
                        "above the orifice",
+    "hopperMesh": "with hopperHalfAngle: structured (default; a "
+                  "spherical-grid cone written as system/hopper.msh) or "
+                  "gmsh (system/hopper.geo, unstructured above the lip)",
     "scheme": "viscousLimit, converged or courant: the time stepping of "
               "an explicit "
               "mesh (cellsAcross or the graded entries; a preset sets its "
@@ -211,6 +215,8 @@ WEDGE_ANGLE = 5.0
 GEOMETRIES = ("planar", "axisymmetric")
 #: Allowed hopper half-angles (degrees from the axis)
 HOPPER_ANGLES = (5.0, 60.0)
+#: How a conical hopper is meshed (conemesh.py, or gmsh from HOPPER_GEO)
+HOPPER_MESHES = ("structured", "gmsh")
 #: The time stepping of an explicit mesh, per scheme
 EXPLICIT_CONTROLS = {"viscousLimit": "standard", "converged": "converged8",
                      "courant": "fast"}
@@ -341,7 +347,7 @@ class SiloGeometry:
     def __init__(self, siloWidth, siloHeight, fillHeight, nOrifices,
                  orificeWidth, cellsAcross=None, separation=None,
                  source="siloDict", graded=None, geometry="planar",
-                 hopperHalfAngle=None):
+                 hopperHalfAngle=None, hopperMesh=None):
         self.source = source
         if geometry not in GEOMETRIES:
             raise GeometryError("%s: entry 'geometry' = %r; allowed: %s"
@@ -406,13 +412,21 @@ class SiloGeometry:
                     key=lambda j: abs(faces[j] - fillHeight))
         self.fill = faces[nFill]
         if conical:
-            self._hopper(hopperHalfAngle, fillHeight)
+            self._hopper(hopperHalfAngle, fillHeight, hopperMesh)
+        elif hopperMesh is not None:
+            raise GeometryError("%s: entry 'hopperMesh' is only for a "
+                                "conical hopper (with 'hopperHalfAngle')"
+                                % source)
 
-    def _hopper(self, angle, fillHeight):
+    def _hopper(self, angle, fillHeight, mesh):
         """The cone from the orifice edge (r = D/2, y = 0) to the side
-        wall (r = D_s/2, y = coneHeight); gmsh meshes it, so the fill
-        height is not rounded."""
+        wall (r = D_s/2, y = coneHeight), meshed structured (conemesh)
+        or by gmsh; the fill height is not rounded."""
         source = self.source
+        mesh = HOPPER_MESHES[0] if mesh is None else mesh
+        if mesh not in HOPPER_MESHES:
+            raise GeometryError("%s: entry 'hopperMesh' = %r; allowed: %s"
+                                % (source, mesh, ", ".join(HOPPER_MESHES)))
         if not self.axisymmetric:
             raise GeometryError(
                 "%s: entry 'hopperHalfAngle' needs 'geometry axisymmetric' "
@@ -437,7 +451,7 @@ class SiloGeometry:
                 "more than siloHeight %g d less one bulk cell; raise "
                 "siloHeight or hopperHalfAngle" % (source, angle, cone,
                                                    self.H))
-        self.hopper = dict(angle=float(angle), coneHeight=cone)
+        self.hopper = dict(angle=float(angle), coneHeight=cone, mesh=mesh)
         self.fill = float(fillHeight)
 
     def _planar_openings(self, separation):
@@ -760,10 +774,27 @@ class SiloGeometry:
     def extrude_mesh_dict(self):
         return HEADER % "extrudeMeshDict" + EXTRUDE_WEDGE % WEDGE_ANGLE
 
+    def cone_cells(self):
+        """Cells across the orifice radius of a structured hopper."""
+        return _whole(self.w / 2 / self.dxOrifice, self.source + ": orifice "
+                      "radius/dx_o = %g is not a whole number of cells")
+
+    def hopper_msh(self):
+        """gmsh msh2 text of the structured hopper's half-section
+        (conemesh.py), one unit thick in z."""
+        rows, _ = cone_grid(self.w / 2, self.W, self.H, self.hopper["angle"],
+                            self.cone_cells())
+        return hopper_msh(rows, "$Comments\nsiloFoam: written by "
+                          "silofoam.silomesh from system/siloDict; do not "
+                          "edit\n$EndComments\n")
+
     def mesh_files(self):
         """(name, text) of the mesh dictionaries under system/."""
         if self.hopper is None:
             return [("blockMeshDict", self.block_mesh_dict())]
+        if self.hopper["mesh"] == "structured":
+            return [("hopper.msh", self.hopper_msh()),
+                    ("extrudeMeshDict", self.extrude_mesh_dict())]
         return [("hopper.geo", self.hopper_geo()),
                 ("extrudeMeshDict", self.extrude_mesh_dict())]
 
@@ -772,12 +803,16 @@ class SiloGeometry:
         the case folder."""
         if self.hopper is None:
             return [("blockMesh", "blockMesh")]
-        return [("gmsh", "gmsh -3 system/hopper.geo -format msh2 "
-                 "-o hopper.msh"),
-                ("gmshToFoam", "gmshToFoam hopper.msh"),
-                ("extrudeMesh", "extrudeMesh"),
-                ("patchtypes", "/usr/bin/python3 -m silofoam.patchtypes . "
-                 "front=wedge back=wedge walls=wall axis=empty")]
+        if self.hopper["mesh"] == "structured":
+            convert = [("gmshToFoam", "gmshToFoam system/hopper.msh")]
+        else:
+            convert = [("gmsh", "gmsh -3 system/hopper.geo -format msh2 "
+                        "-o hopper.msh"),
+                       ("gmshToFoam", "gmshToFoam hopper.msh")]
+        return convert + [
+            ("extrudeMesh", "extrudeMesh"),
+            ("patchtypes", "/usr/bin/python3 -m silofoam.patchtypes . "
+             "front=wedge back=wedge walls=wall axis=empty")]
 
     def set_fields_dict(self):
         return (HEADER % "setFieldsDict" +
@@ -791,14 +826,17 @@ class SiloGeometry:
 
     def summary(self):
         if self.hopper is not None:
+            cells = ("structured cells of %g d at the orifice, growing "
+                     "with the cone" % self.dxOrifice
+                     if self.hopper["mesh"] == "structured" else
+                     "gmsh cells of %g d at the orifice, %g d in the bulk"
+                     % (self.dxOrifice, self.dx))
             return ("conical hopper, half-angle %g degrees (cone %g d high) "
                     "under a cylinder D_s = %g d x %g d, %g-degree wedge, "
-                    "gmsh cells of %g d at the orifice, %g d in the bulk, "
-                    "fill %g d, orifice D = %g d (%d cells across its "
+                    "%s, fill %g d, orifice D = %g d (%d cells across its "
                     "radius)" % (self.hopper["angle"],
                                  self.hopper["coneHeight"], 2 * self.W,
-                                 self.H, WEDGE_ANGLE, self.dxOrifice, self.dx,
-                                 self.fill, self.w,
+                                 self.H, WEDGE_ANGLE, cells, self.fill, self.w,
                                  int(round(self.w / 2 / self.dxOrifice))))
         if self.axisymmetric:
             res = ("%d cells (dx = %g d)" % (self.n_cells(), self.dx)
@@ -865,7 +903,8 @@ def read_silo_dict(case):
                             % (path, unknown[0], ", ".join(sorted(KEYS))))
     for k in KEYS:
         if k not in d and k not in ("separation", "preset", "cellsAcross",
-                                    "scheme", "geometry", "hopperHalfAngle") \
+                                    "scheme", "geometry", "hopperHalfAngle",
+                                    "hopperMesh") \
                 and k not in GRADED_KEYS:
             raise GeometryError("%s: missing entry '%s' (%s)"
                                 % (path, k, KEYS[k]))

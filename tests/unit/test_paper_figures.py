@@ -99,3 +99,48 @@ def test_comparison_measures_what_it_has(tmp_path, monkeypatch):
     assert "| disagree |" in large
     bev = [l for l in lines if l.startswith("| Beverloo k")][0]
     assert "*standard: k = 1.85" in bev, bev
+
+
+def test_extension_claims_measured(tmp_path, monkeypatch):
+    """Rows 3-5 (wall friction, dilatancy, nonlocal) from synthetic sweeps
+    with known ratios: each verdict follows the numbers, and flips when
+    they do."""
+    monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
+    top = str(tmp_path)
+    base = {0.0: 100.0, 4.6875: 60.0, 9.375: 58.0, 42.1875: 64.0}
+    _write(top, "accurate", "dip_medium", "separation", base)
+    # F: a deeper dip (50/58 < 58/64) and the same large-L ratio
+    _write(top, "accurate", "dip_medium_F0.0333", "separation",
+           {0.0: 80.0, 4.6875: 44.0, 9.375: 45.0, 42.1875: 51.2})
+    # phi_g: -20 % at 9.375, -10 % at 42.19 (outside "about")
+    _write(top, "accurate", "dip_medium_phiG0.2", "separation",
+           {9.375: 46.4, 42.1875: 57.6})
+    # A = 0.5: about half at every L (-45.9 ... -50 %), a shallower dip
+    # (0.98 against 0.906)
+    _write(top, "accurate", "dip_medium_A0.5_flowing6", "separation",
+           {4.6875: 31.36, 9.375: 31.36, 42.1875: 32.0})
+    got = figs.claim_wall_friction("accurate", None)
+    assert "F = 1/30: min Q̂(L)/Q̂(42.1875) = 0.859 at L = 4.6875 d, " \
+        "against 0.906 at 9.375 d without" in got[0], got[0]
+    assert "Q̂(42.1875)/Q̂(0) = 0.640 against 0.640" in got[0]
+    assert got[1] == "agree"
+    text, verdict, _ = figs.claim_dilatancy("accurate", None)
+    assert text == ("φ_g = 0.2 against φ_g = 0: -20.0 % at L = 9.375 d, "
+                    "-10.0 % at L = 42.1875 d"), text
+    assert verdict == "disagree"
+    text, verdict, _ = figs.claim_nonlocal("accurate", None)
+    assert "-47.7 % at L = 4.6875 d" in text and "-50.0 % at L = 42.1875 d" \
+        in text, text
+    assert "min Q̂(L)/Q̂(42.1875) over L = 4.6875, 9.375 d: 0.980 against " \
+        "0.906 for μ(I)" in text, text
+    assert verdict == "agree on the factor, agree on the dip (shallower)"
+    # F with a shallower dip and a different large-L value: both disagree
+    import shutil
+    shutil.rmtree(os.path.join(top, "accurate", "dip_medium_F0.0333"))
+    _write(top, "accurate", "dip_medium_F0.0333", "separation",
+           {0.0: 50.0, 4.6875: 62.0, 9.375: 63.0, 42.1875: 64.0})
+    assert figs.claim_wall_friction("accurate", None)[1] == \
+        "disagree on the dip, disagree on the large-L value"
+    lines = figs.comparison("accurate", None, str(tmp_path / "c.md"))
+    row = [l for l in lines if l.startswith("| Dilatancy")][0]
+    assert "| accurate: φ_g = 0.2 against φ_g = 0: -20.0 %" in row, row

@@ -41,8 +41,8 @@ def test_cylinder_sweep_sets_up_cases(tmp_path):
 
 def test_hopper_sweep_sets_up_cases(tmp_path):
     """The half-angle sweep of the conical hopper: each case's siloDict
-    has its angle, and the job meshes with silomesh --mesh (gmsh and
-    extrudeMesh, not blockMesh)."""
+    has its angle, and the job meshes with silomesh --mesh (the
+    structured grid, gmshToFoam and extrudeMesh, not blockMesh)."""
     top = str(tmp_path / "hop")
     assert sweep.main(["hopper", "--values", "15,45", "--dir", top,
                        "--preset", "fast", "--emit-slurm"]) == 0
@@ -50,7 +50,7 @@ def test_hopper_sweep_sets_up_cases(tmp_path):
         case = os.path.join(top, "hopperHalfAngle_%g" % angle)
         silo = read(os.path.join(case, "system", "siloDict"))
         assert silo["hopperHalfAngle"] == angle
-        assert os.path.exists(os.path.join(case, "system", "hopper.geo"))
+        assert os.path.exists(os.path.join(case, "system", "hopper.msh"))
     script = open(os.path.join(top, "slurm.sh")).read()
     assert "silomesh . --mesh" in script and "blockMesh" not in script
 

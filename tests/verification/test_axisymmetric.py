@@ -22,11 +22,16 @@
    the grain mass balance closed to 1e-6.
 5. Restart (exact) and 2 ranks (Q_hat within 0.5 %) on the wedge,
    t = 0 ... 1.
-6. The conical hopper (silomesh hopperHalfAngle; gmsh and extrudeMesh):
-   checkMesh passes, the volume is the cone's plus the cylinder's, the
-   orifice radius lies on a face; bad angles are refused; with
-   transposeAtWalls zero it runs (Q_hat of the start-up within 1 % of
-   its reference), with cellGradient the guard stops it at the cone wall.
+6. The conical hopper (silomesh hopperHalfAngle; the structured grid of
+   conemesh.py or gmsh, then extrudeMesh): checkMesh passes on both
+   meshes, the volume is the cone's plus the cylinder's, the orifice
+   radius lies on a face; bad angles and an unknown hopperMesh are
+   refused; on the gmsh mesh with transposeAtWalls zero it runs (Q_hat
+   of the start-up within 1 % of its reference), with cellGradient the
+   guard stops it at the cone wall; on the structured mesh the accurate
+   preset passes the start where the gmsh mesh's axis cells stopped it
+   in its first steps (session 13), with Q_hat of the start-up within
+   1 % of its reference.
 """
 
 import math
@@ -243,7 +248,7 @@ def test_wedge_restart_and_parallel():
     assert qp["mass_balance_rel_error"] < 1e-6
 
 
-# --- the conical hopper (silomesh hopperHalfAngle: gmsh + extrudeMesh) -----
+# --- the conical hopper (silomesh hopperHalfAngle, hopperMesh) -------------
 
 def hopper_case(case, angle, extra=""):
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "cylinder"), case)
@@ -258,21 +263,27 @@ def hopper_case(case, angle, extra=""):
         f.write(text + "hopperHalfAngle %s;\n%s" % (angle, extra))
 
 
-@pytest.mark.parametrize("angle", [15, 60])
-def test_conical_hopper_mesh(case_dir, angle):
+@pytest.mark.parametrize("angle, mesh", [(15, "structured"),
+                                         (60, "structured"), (30, "gmsh")])
+def test_conical_hopper_mesh(case_dir, angle, mesh):
     """checkMesh passes on the wedge, the axis has no faces left, the
     orifice radius is 4 faces (converged8: 8 cells across D), every cell has a
     positive volume, and the wedge's volume times pi/sin(angle/2) is the
     cone plus the cylinder above it (to the cos(angle/2) of the chord)."""
     case = os.path.join(case_dir, "hopper")
-    hopper_case(case, angle)
+    hopper_case(case, angle, "" if mesh == "structured"
+                else "hopperMesh %s;\n" % mesh)
     _, out = run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
                  log="log.silomesh")
     assert "WARNING" in out and "resolution" in out
     geo = silomesh.read_silo_dict(case)
+    assert geo.hopper["mesh"] == mesh
     assert not os.path.exists(os.path.join(case, "system", "blockMeshDict"))
-    for name in ("gmsh", "gmshToFoam", "extrudeMesh", "patchtypes"):
+    logs = {"structured": ("gmshToFoam", "extrudeMesh", "patchtypes"),
+            "gmsh": ("gmsh", "gmshToFoam", "extrudeMesh", "patchtypes")}
+    for name in logs[mesh]:
         assert os.path.exists(os.path.join(case, "log." + name)), name
+    assert os.path.exists(os.path.join(case, "log.gmsh")) == (mesh == "gmsh")
     _, out = run("checkMesh", case, log="log.checkMesh")
     assert "Mesh OK." in out
     boundary = open(os.path.join(case, "constant", "polyMesh",
@@ -329,15 +340,35 @@ def test_conical_hopper_refusals(case_dir, edits, texts):
         assert t in str(err.value), (t, str(err.value))
 
 
-#: Q_hat of the 30-degree hopper, converged8 preset, t = 0.5 ... 1.5 from rest
-#: (the start-up; measured here 2026-12-15 with this solver; the steady
-#: t = 8 ... 16 value is 119.98)
+def test_hopper_mesh_refuses_an_unknown_mesh(case_dir):
+    case = os.path.join(case_dir, "hopper")
+    hopper_case(case, 30, "hopperMesh blocks;\n")
+    with pytest.raises(silomesh.GeometryError) as err:
+        silomesh.read_silo_dict(case)
+    for t in ("'hopperMesh'", "'blocks'", "structured, gmsh"):
+        assert t in str(err.value), (t, str(err.value))
+
+
+def test_hopper_mesh_needs_a_hopper(case_dir):
+    case = os.path.join(case_dir, "cylinder")
+    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "cylinder"), case)
+    with open(os.path.join(case, "system", "siloDict"), "a") as f:
+        f.write("hopperMesh structured;\n")
+    with pytest.raises(silomesh.GeometryError,
+                       match="'hopperMesh' is only for a conical hopper"):
+        silomesh.read_silo_dict(case)
+
+
+#: Q_hat of the 30-degree hopper on the gmsh mesh, converged8 preset,
+#: t = 0.5 ... 1.5 from rest (the start-up; measured here 2026-12-15 with
+#: this solver; the steady t = 8 ... 16 value is 119.98)
 HOPPER_START_Q = 80.97
 
 
 @pytest.mark.parametrize("traction", ["zero", "cellGradient"])
 def test_conical_hopper_wall_traction(case_dir, traction):
-    """The 30-degree hopper at the converged8 preset, t = 0 ... 1.5: with the
+    """The 30-degree hopper on the gmsh mesh (the mesh these facts were
+    measured on) at the converged8 preset, t = 0 ... 1.5: with the
     exact (zero) transpose traction on its walls, which silomesh writes
     for hopper meshes, it runs with alpha in [0, 1] to 1e-5 (measured
     3e-6, MULES) and the grain
@@ -347,7 +378,7 @@ def test_conical_hopper_wall_traction(case_dir, traction):
     the cone wall (measured at t = 0.84)."""
     from silofoam import flowrate
     case = os.path.join(case_dir, "hopper")
-    hopper_case(case, 30)
+    hopper_case(case, 30, "hopperMesh gmsh;\n")
     run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
         log="log.silomesh")
     numerics = os.path.join(case, "system", "presetNumerics")
@@ -392,3 +423,51 @@ def test_conical_hopper_wall_traction(case_dir, traction):
           "at r = %.2f d)" % (t, r, y, cone_r))
     assert t < 1.5
     assert cone_r - r < 2.0         # the first cells off the cone wall
+
+
+#: Q_hat of the structured hopper at the accurate preset, t = 0.5 ... 1
+#: from rest (the start-up; measured here 2026-12-20 with this solver).
+#: On the gmsh mesh the same runs were stopped by the guard in steps 1-2
+#: (session 13, docs/numerics.md "The conical hopper").
+STRUCTURED_START_Q = {30: 54.588, 60: 76.815}
+
+
+@pytest.mark.parametrize("angle", [30, 60])
+def test_structured_hopper_passes_the_start(case_dir, angle):
+    """The structured hopper at the accurate preset (40 cells across D, 8
+    outer iterations), t = 0 ... 1 from rest: the run ends at t = 1 with
+    alpha in [0, 1] to 1e-4 (measured 1.1e-5 and 2.0e-5 above 1 at 30 and
+    60 degrees: MULES limits each outer iteration, not the converged
+    step), the grain mass balance closed to 1e-6 and Q_hat of the
+    start-up within 1 % of its reference."""
+    from silofoam import flowrate
+    case = os.path.join(case_dir, "hopper")
+    hopper_case(case, angle)
+    path = os.path.join(case, "system", "siloDict")
+    with open(path) as f:
+        text = f.read()
+    with open(path, "w") as f:
+        f.write(re.sub(r"(?m)^preset\s+[^;]+;", "preset accurate;", text))
+    run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
+        log="log.silomesh")
+    control = os.path.join(case, "system", "controlDict")
+    with open(control) as f:
+        text = f.read()
+    for key, value in (("endTime", "1"), ("writeInterval", "0.5"),
+                       ("writeFormat", "ascii")):
+        text = re.sub(r"(?m)^%s\s+[^;]+;" % key, "%s %s;" % (key, value),
+                      text)
+    with open(control, "w") as f:
+        f.write(text)
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    run("setFields", case, log="log.setFields")
+    run("granularInterFoam", case, log="log.granularInterFoam")
+    alpha = read_internal_scalar(os.path.join(case, "1", "alpha.grains"))
+    res, _ = flowrate.analyse(case, ["outlet"], t_skip=0.5)
+    print("structured hopper %g degrees, accurate, t = 0.5 ... 1: Q_hat "
+          "%.3f, mass balance %.1e" % (angle, res["Q_hat"],
+                                       res["mass_balance_rel_error"]))
+    print("alpha in [%.2e, 1 + %.2e]" % (alpha.min(), alpha.max() - 1))
+    assert alpha.min() >= -1e-4 and alpha.max() <= 1 + 1e-4
+    assert res["mass_balance_rel_error"] < 1e-6
+    assert res["Q_hat"] == pytest.approx(STRUCTURED_START_Q[angle], rel=0.01)
