@@ -13,6 +13,9 @@ line. A case with flowRate.json is finished and is not run again (resume).
 --orifice-cells n: the --preset's scheme with n cells across each orifice
 (siloDict 'preset P; orificeCells n;'), for a resolution pair.
 
+--coulomb-wall MU: the walls patch a coulombWall (Coulomb friction
+mu_w = MU) instead of noSlip (folder suffix _muW<MU>).
+
 --flowing-start T: bistable settings (nonlocal fluidity, high friction,
 strong wall friction) stay on a creeping branch when started from rest.
 Each case then runs to t = T with the tutorial's own settings (local
@@ -155,6 +158,10 @@ def make_case(case, tutorial, key, value, args):
         _set_block(gp, "wallFriction",
                    "type HeleShaw; F %r;" % args.wall_friction
                    if args.wall_friction > 0 else "type none;")
+    if args.coulomb_wall is not None:
+        _set_patch(os.path.join(case, "0.orig", "U"), "walls",
+                   "type coulombWall; mu_w %r; value uniform (0 0 0);"
+                   % args.coulomb_wall)
     if args.flowing_start is not None:
         # the swept model files, switched on at t = T by case_script
         swept = os.path.join(case, "constant", "swept")
@@ -164,6 +171,23 @@ def make_case(case, tutorial, key, value, args):
     # the preset's files now (the run writes them again): a bad siloDict
     # stops the set-up, not a queued job
     write_case_dicts(case)
+
+
+def _set_patch(path, name, body):
+    """Replace the boundaryField entry 'name' of a field file by body."""
+    with open(path) as f:
+        s = f.read()
+
+    def entry(m):
+        ind = m.group(1)
+        return "%s%s\n%s{\n%s    %s\n%s}" % (ind, name, ind, ind, body, ind)
+
+    s2, n = re.subn(r"(?m)^([ \t]*)%s\s*\{[^}]*\}" % re.escape(name),
+                    entry, s)
+    if n != 1:
+        raise RuntimeError("%s: patch %s found %d times" % (path, name, n))
+    with open(path, "w") as f:
+        f.write(s2)
 
 
 def _set_block(path, name, body):
@@ -269,6 +293,9 @@ def main(argv=None):
     ap.add_argument("--wall-friction", type=float, default=None,
                     metavar="F", help="Hele-Shaw wall friction F = 2 mu_w/W_d"
                     " (0: type none)")
+    ap.add_argument("--coulomb-wall", type=float, default=None,
+                    metavar="MU", help="the walls patch a coulombWall with "
+                    "mu_w = MU (> 0) instead of noSlip")
     ap.add_argument("--preset", choices=tuple(PRESETS), default="standard")
     ap.add_argument("--cells", type=int, default=None,
                     help="cells across the silo instead of a preset")
@@ -312,6 +339,11 @@ def main(argv=None):
         if not a.nonlocal_A:
             ap.error("--wall-fluidity needs --nonlocal-A > 0")
         name += "_wall" + a.wall_fluidity
+    if a.coulomb_wall is not None:
+        if not a.coulomb_wall > 0:
+            ap.error("--coulomb-wall %g: mu_w must be > 0 (leave the option "
+                     "out for noSlip walls)" % a.coulomb_wall)
+        name += "_muW%g" % a.coulomb_wall
     if a.orifice_cells is not None:
         if a.cells is not None:
             ap.error("--orifice-cells with --cells: give one")

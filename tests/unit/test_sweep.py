@@ -2,6 +2,7 @@
 emission (nothing is run)."""
 
 import os
+import re
 
 import numpy as np
 import pytest
@@ -152,3 +153,20 @@ def test_flowing_start_out_of_range(tmp_path, T):
     with pytest.raises(SystemExit):
         sweep.main(["dip", "--dir", str(tmp_path / "x"), "--flowing-start",
                     T, "--emit-slurm"])
+
+
+def test_coulomb_wall_option(tmp_path):
+    """--coulomb-wall MU makes the walls patch of each case a coulombWall
+    with mu_w = MU (folder suffix _muW<MU>); MU <= 0 is refused."""
+    top = str(tmp_path / "cw")
+    assert sweep.main(["hopper", "--values", "30", "--dir", top,
+                       "--preset", "fast", "--coulomb-wall", "0.3",
+                       "--emit-slurm"]) == 0
+    text = open(os.path.join(top, "hopperHalfAngle_30", "0.orig",
+                             "U")).read()
+    walls = re.search(r"\n\s*walls\s*\{([^}]*)\}", text).group(1)
+    assert "type coulombWall;" in walls and "mu_w 0.3;" in walls, walls
+    assert "noSlip" not in walls
+    with pytest.raises(SystemExit):
+        sweep.main(["hopper", "--coulomb-wall", "0", "--dir",
+                    str(tmp_path / "bad"), "--emit-slurm"])

@@ -48,7 +48,9 @@ Description
         extrapolated to the wall, which keeps the cell's tangential
         derivatives: on walls along the mesh lines they are small, on a
         wall oblique to them (the conical hopper) the term feeds back
-        into U and the converged scheme diverges.  zero drops it.
+        into U and the converged scheme diverges.  zero drops it, on
+        noSlip walls and on coulombWall walls (where it is zero while the
+        wall sticks, and its normal part -div_t(U_t) small where it slides).
 
     transposeStabilisation c > 0 (converged steps)
         The explicit term, lagged by one outer iteration, is as large as
@@ -74,6 +76,7 @@ Description
 #include "fvMatrices.H"
 #include "fvcDiv.H"
 #include "fvcCellReduce.H"
+#include "coulombWallFvPatchVectorField.H"
 #include "fvcSurfaceIntegrate.H"
 #include "surfaceInterpolate.H"
 #include "granularProperties.H"
@@ -212,12 +215,17 @@ inline tmp<volVectorField> viscousTransposeTerm
         if
         (
             props.transposeAtWalls() == wallTraction::zero
-         && !Gp.coupled() && Up.fixesValue() && uniformValue(Up)
+         && !Gp.coupled()
+         && (
+                (Up.fixesValue() && uniformValue(Up))
+             || isA<coulombWallFvPatchVectorField>(Up)
+            )
         )
         {
             // transposeAtWalls zero, on a wall with one velocity (noSlip):
             // the traction Sf.(grad U)^T = grad(U.Sf) is zero there (no
-            // tangential derivative; dU_n/dn = 0 by continuity)
+            // tangential derivative; dU_n/dn = 0 by continuity); on a
+            // Coulomb wall while it sticks, nearly where it slides
             continue;
         }
 

@@ -1,0 +1,184 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+\*---------------------------------------------------------------------------*/
+
+#include "coulombWallFvPatchVectorField.H"
+#include "addToRunTimeSelectionTable.H"
+#include "volFields.H"
+#include "granularEntryChecks.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::coulombWallFvPatchVectorField::coulombWallFvPatchVectorField
+(
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF
+)
+:
+    partialSlipFvPatchVectorField(p, iF),
+    muW_(0),
+    relaxation_(1)
+{}
+
+
+Foam::coulombWallFvPatchVectorField::coulombWallFvPatchVectorField
+(
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF,
+    const dictionary& dict
+)
+:
+    partialSlipFvPatchVectorField(p, iF),
+    muW_(0),
+    relaxation_(1)
+{
+    using namespace granularEntryChecks;
+
+    checkKeywords
+    (
+        dict,
+        {"type", "mu_w", "relaxation", "value", "valueFraction",
+         "patchType"}
+    );
+    muW_ = readScalar(dict, "mu_w", range::gt(0));
+    if (dict.found("relaxation"))
+    {
+        relaxation_ = readScalar(dict, "relaxation", range::leftOpen(0, 1));
+    }
+    patchType() = dict.lookupOrDefault<word>("patchType", word::null);
+
+    // The wall does not move; a restart keeps the fraction it wrote, a
+    // fresh start sticks
+    refValue() = Zero;
+    valueFraction() =
+        dict.found("valueFraction")
+      ? scalarField("valueFraction", dict, p.size())
+      : scalarField(p.size(), 1.0);
+    if (min(valueFraction()) < 0 || max(valueFraction()) > 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Dictionary " << dict.name() << ": entry 'valueFraction'"
+            << " has values outside [0, 1] (min " << min(valueFraction())
+            << ", max " << max(valueFraction()) << ")" << nl
+            << "    allowed: [0, 1]" << nl << exit(FatalIOError);
+    }
+    evaluate();
+}
+
+
+Foam::coulombWallFvPatchVectorField::coulombWallFvPatchVectorField
+(
+    const coulombWallFvPatchVectorField& ptf,
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF,
+    const fvPatchFieldMapper& mapper
+)
+:
+    partialSlipFvPatchVectorField(ptf, p, iF, mapper),
+    muW_(ptf.muW_),
+    relaxation_(ptf.relaxation_)
+{}
+
+
+Foam::coulombWallFvPatchVectorField::coulombWallFvPatchVectorField
+(
+    const coulombWallFvPatchVectorField& ptf
+)
+:
+    partialSlipFvPatchVectorField(ptf),
+    muW_(ptf.muW_),
+    relaxation_(ptf.relaxation_)
+{}
+
+
+Foam::coulombWallFvPatchVectorField::coulombWallFvPatchVectorField
+(
+    const coulombWallFvPatchVectorField& ptf,
+    const DimensionedField<vector, volMesh>& iF
+)
+:
+    partialSlipFvPatchVectorField(ptf, iF),
+    muW_(ptf.muW_),
+    relaxation_(ptf.relaxation_)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::coulombWallFvPatchVectorField::updateCoeffs()
+{
+    if (updated())
+    {
+        return;
+    }
+
+    const objectRegistry& db = this->db();
+    if
+    (
+        !db.foundObject<volScalarField>("muEff")
+     || !db.foundObject<volScalarField>("p")
+    )
+    {
+        // Outside the momentum equation (utilities, the first
+        // evaluation): the fraction stays as it is
+        partialSlipFvPatchVectorField::updateCoeffs();
+        return;
+    }
+
+    const label patchi = patch().index();
+    const scalarField& etaW =
+        db.lookupObject<volScalarField>("muEff").boundaryField()[patchi];
+    const scalarField pPlus
+    (
+        max
+        (
+            static_cast<const scalarField&>
+            (
+                db.lookupObject<volScalarField>("p").boundaryField()[patchi]
+            ),
+            scalar(0)
+        )
+    );
+
+    const vectorField n(patch().nf());
+    const vectorField UP(patchInternalField());
+    const scalarField magUt(mag(UP - n*(n & UP)));
+
+    // The stress the wall would carry without slip, and its bound
+    const scalarField tauNoSlip(etaW*magUt*patch().deltaCoeffs());
+    const scalarField tauMax(muW_*pPlus);
+
+    scalarField& f = valueFraction();
+    forAll(f, facei)
+    {
+        const scalar target =
+            tauNoSlip[facei] > tauMax[facei]
+          ? tauMax[facei]/tauNoSlip[facei]
+          : scalar(1);
+        f[facei] += relaxation_*(target - f[facei]);
+    }
+
+    partialSlipFvPatchVectorField::updateCoeffs();
+}
+
+
+void Foam::coulombWallFvPatchVectorField::write(Ostream& os) const
+{
+    os.writeEntry("mu_w", muW_);
+    os.writeEntry("relaxation", relaxation_);
+    partialSlipFvPatchVectorField::write(os);
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    makePatchTypeField
+    (
+        fvPatchVectorField,
+        coulombWallFvPatchVectorField
+    );
+}
+
+// ************************************************************************* //
