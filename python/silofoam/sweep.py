@@ -14,7 +14,8 @@ line. A case with flowRate.json is finished and is not run again (resume).
 (siloDict 'preset P; orificeCells n;'), for a resolution pair.
 
 --coulomb-wall MU: the walls patch a coulombWall (Coulomb friction
-mu_w = MU) instead of noSlip (folder suffix _muW<MU>).
+mu_w = MU) instead of noSlip, and fvSolution without relaxationFactors
+(folder suffix _muW<MU>).
 
 --flowing-start T: bistable settings (nonlocal fluidity, high friction,
 strong wall friction) stay on a creeping branch when started from rest.
@@ -162,6 +163,10 @@ def make_case(case, tutorial, key, value, args):
         _set_patch(os.path.join(case, "0.orig", "U"), "walls",
                    "type coulombWall; mu_w %r; value uniform (0 0 0);"
                    % args.coulomb_wall)
+        # relax(1) would tie the sliding wall cells to the previous outer
+        # iterate (docs/numerics.md "Session 14"): no relaxation entry
+        _drop_block(os.path.join(case, "system", "fvSolution"),
+                    "relaxationFactors")
     if args.flowing_start is not None:
         # the swept model files, switched on at t = T by case_script
         swept = os.path.join(case, "constant", "swept")
@@ -186,6 +191,17 @@ def _set_patch(path, name, body):
                     entry, s)
     if n != 1:
         raise RuntimeError("%s: patch %s found %d times" % (path, name, n))
+    with open(path, "w") as f:
+        f.write(s2)
+
+
+def _drop_block(path, name):
+    """Remove the top-level sub-dictionary 'name' of a dictionary file."""
+    with open(path) as f:
+        s = f.read()
+    s2, n = re.subn(r"(?ms)^%s\s*\{.*?^\}\n?" % re.escape(name), "", s)
+    if n != 1:
+        raise RuntimeError("%s: no %s block" % (path, name))
     with open(path, "w") as f:
         f.write(s2)
 

@@ -157,7 +157,8 @@ def test_flowing_start_out_of_range(tmp_path, T):
 
 def test_coulomb_wall_option(tmp_path):
     """--coulomb-wall MU makes the walls patch of each case a coulombWall
-    with mu_w = MU (folder suffix _muW<MU>); MU <= 0 is refused."""
+    with mu_w = MU and drops fvSolution's relaxationFactors (folder suffix
+    _muW<MU>); MU <= 0 is refused."""
     top = str(tmp_path / "cw")
     assert sweep.main(["hopper", "--values", "30", "--dir", top,
                        "--preset", "fast", "--coulomb-wall", "0.3",
@@ -167,6 +168,9 @@ def test_coulomb_wall_option(tmp_path):
     walls = re.search(r"\n\s*walls\s*\{([^}]*)\}", text).group(1)
     assert "type coulombWall;" in walls and "mu_w 0.3;" in walls, walls
     assert "noSlip" not in walls
+    fv = open(os.path.join(top, "hopperHalfAngle_30", "system",
+                           "fvSolution")).read()
+    assert "relaxationFactors" not in fv and "PIMPLE" in fv
     with pytest.raises(SystemExit):
         sweep.main(["hopper", "--coulomb-wall", "0", "--dir",
                     str(tmp_path / "bad"), "--emit-slurm"])

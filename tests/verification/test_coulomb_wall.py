@@ -12,20 +12,24 @@ mean velocity grows at
     a = g (sin theta - mu_w cos theta)
 
 whatever the layer does inside, once its shear profile has settled
-(h^2/eta_max = 0.56 here).  With mu_w > tan theta the bed holds the
+(h^2/eta_max = 0.06 here).  With mu_w > tan theta the bed holds the
 layer, as noSlip does.
 
-etaMax is 180 and the step fixed at 0.001 (viscous number 0.72): at
-etaMax 1800 and the presets' steps (viscous number 72) the solver gives a
-rigid region only part of the acceleration a face force should give it
-in 4 outer iterations (46 % with a free-slip bed; docs/numerics.md "Rigid
-regions under a face force"), which would hide what the wall does.
+etaMax 1800 and the presets' adjustable step (maxDeltaT 0.01, viscous
+number up to 72).  fvSolution has no relaxationFactors: with the tests'
+(and tutorials') `equations ".*" 1`, OpenFOAM's relax(1) ties the
+tangential velocity of a slipping wall's cells to the previous outer
+iterate with the weight of the wall-normal coefficient, eta_w |S_f|/delta,
+and the rigid layer gets about half its acceleration in 4 outer
+iterations (docs/numerics.md "Session 14: OpenFOAM's relax(1) pins slip
+walls").
 
 Checks:
 * mu_w = 0.3: the mean grain velocity grows at a within 2 % over
-  t = 2 ... 4 (a = 0.179 g; measured -0.5 %; with the pressure of the
-  wall cell instead of the wall face's, +3.2 %), and the bed slips: its
-  cell moves at more than half the mean speed (measured 94 %);
+  t = 2 ... 4 (a = 0.179 g; measured -0.03 %; at etaMax 180 with the
+  pressure of the wall cell instead of the wall face's, +3.2 %), and the
+  bed slips: its cell moves at more than half the mean speed (measured
+  99 %);
 * mu_w = 0.7: the velocities are those of noSlip to 1e-6 (measured
   identical), and below 1.05 times the surface speed of a layer held at
   the bed, sin(theta) h^2/(2 eta_max) (measured 1.0);
@@ -51,8 +55,8 @@ H_GRAIN = 10.0
 H_DOMAIN = 12.5
 NY = 25
 END = 4.0
-DT = 1e-3
-ETA_MAX = 180.0
+MAX_DT = 0.01
+ETA_MAX = MEDIUM["etaMax"]
 COS, SIN = 1 / math.sqrt(1 + TAN ** 2), TAN / math.sqrt(1 + TAN ** 2)
 
 
@@ -68,13 +72,19 @@ def make_case(path, bed):
     write_dict(os.path.join(path, "system", "blockMeshDict"),
                block_box(1, NY, 1, 10.0, H_DOMAIN, 1.0, patches))
     write_dict(os.path.join(path, "system", "controlDict"),
-               control(END, DT, END / 2, DT, adjust=False))
+               control(END, 1e-3, END / 2, MAX_DT))
     granular = dict(silomesh.SCHEMES["courant"]["numerics"],
                     bodyForceDirection="(1 0 0)")
     pimple = dict(silomesh.SCHEMES["courant"]["solution"],
                   pRefPoint="(5 %r 0.5)" % (H_DOMAIN - 0.1), pRefValue=0)
-    write_common(path, g, coeffs=dict(MEDIUM, etaMax=ETA_MAX),
-                 granular=granular, pimple_extra=pimple)
+    write_common(path, g, granular=granular, pimple_extra=pimple)
+    # no relax(1): it would tie the sliding bed cells to the previous
+    # outer iterate (docs/numerics.md "Session 14")
+    fv = os.path.join(path, "system", "fvSolution")
+    with open(fv) as f:
+        text = f.read()
+    with open(fv, "w") as f:
+        f.write(re.sub(r"(?ms)^relaxationFactors\s*\{.*?^\}\n?", "", text))
     cyc, empty = {"type": "cyclic"}, {"type": "empty"}
     fill_fields(
         path, H_GRAIN, 10.0,
