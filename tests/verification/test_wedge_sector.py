@@ -14,9 +14,11 @@ Checks:
   4.2 %, the quarter higher).  That is within the discretisation error:
   over t = 1.5 ... 6 they differ by 2-4 % at dx = 0.75 and 4-9 % at
   dx = 0.5, while each mesh's own rate changes by 8-20 % between the two
-  (docs/numerics.md "The wedge against an O-grid quarter cylinder").  The
-  sectors with prisms on the axis (extrudeMesh, blockMesh) gave 33 ... 63 %
-  of the wedge's, so the check can fail;
+  (docs/numerics.md "The wedge against an O-grid quarter cylinder"), and
+  within the O-grid's own error (Hagen-Poiseuille on it: 7.8 % RMS,
+  against 0.18 % on the wedge).  The sectors with prisms on the axis
+  (extrudeMesh, blockMesh) gave 33 ... 63 % of the wedge's, so the check
+  can fail;
 * the quarter stays axisymmetric in the grains: the azimuthal velocity is
   below 3 % of the peak speed (measured 1.3 %; the air above the surface
   swirls more) and the vertical velocity of the outer ring's cells at one
