@@ -33,9 +33,11 @@ Checks:
 * mu_w = 0.7: the velocities are those of noSlip to 1e-6 (measured
   identical), and below 1.05 times the surface speed of a layer held at
   the bed, sin(theta) h^2/(2 eta_max) (measured 1.0);
-* bad entries (mu_w = 0, a misspelt keyword, relaxation 1.5) stop the
-  solver with the entry, the value and the allowed range named, before
-  anything is written.
+* a restart from t = 2 (it reads the value fraction and partialSlip's
+  refValue back) ends as the run without it;
+* bad entries (mu_w = 0, a misspelt keyword, relaxation 1.5, a nonzero
+  refValue) stop the solver with the entry, the value and the allowed
+  range named, before anything is written.
 """
 
 import math
@@ -124,6 +126,30 @@ def test_layer_slides_at_the_coulomb_acceleration(case_dir):
     assert u4[0] > 0.5 * u4.mean()
 
 
+def test_restart_continues_exactly(case_dir):
+    """A restart from t = 2 reads back what the condition wrote (its
+    value fraction, and partialSlip's zero refValue) and ends at t = 4 as
+    the run without the restart."""
+    whole = os.path.join(case_dir, "whole")
+    restart = os.path.join(case_dir, "restart")
+    make_case(whole, coulomb(0.3))
+    make_case(restart, coulomb(0.3))
+    run("granularInterFoam", whole, log="log.granularInterFoam")
+    control = os.path.join(restart, "system", "controlDict")
+    with open(control) as f:
+        text = f.read()
+    with open(control, "w") as f:
+        f.write(re.sub(r"(?m)^endTime\s+[^;]+;", "endTime 2;", text))
+    run("granularInterFoam", restart, log="log.granularInterFoam.1")
+    with open(control, "w") as f:
+        f.write(text)
+    run("granularInterFoam", restart, log="log.granularInterFoam.2")
+    uw, ur = grain_velocity(whole, END), grain_velocity(restart, END)
+    print("restart: max |u_whole - u_restart| = %.1e of %.3f"
+          % (np.abs(uw - ur).max(), uw.mean()))
+    assert np.abs(uw - ur).max() < 1e-9 * uw.mean() + 1e-12
+
+
 def test_below_the_bound_it_is_noslip(case_dir):
     stuck = os.path.join(case_dir, "coulomb")
     noslip = os.path.join(case_dir, "noSlip")
@@ -145,6 +171,7 @@ def test_below_the_bound_it_is_noslip(case_dir):
     ({"mu_w": 0}, ["mu_w", "(0, 1e+15]"]),
     ({"mu": 0.3}, ["mu"]),
     ({"relaxation": 1.5}, ["relaxation", "1.5", "(0, 1]"]),
+    ({"refValue": "uniform (1 0 0)"}, ["refValue", "does not move"]),
 ])
 def test_bad_entries_refused(case_dir, entries, texts):
     bed = coulomb(0.3)

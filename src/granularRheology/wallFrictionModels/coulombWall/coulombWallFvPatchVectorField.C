@@ -38,7 +38,7 @@ Foam::coulombWallFvPatchVectorField::coulombWallFvPatchVectorField
     (
         dict,
         {"type", "mu_w", "relaxation", "value", "valueFraction",
-         "patchType"}
+         "refValue", "patchType"}
     );
     muW_ = readScalar(dict, "mu_w", range::gt(0));
     if (dict.found("relaxation"))
@@ -47,9 +47,23 @@ Foam::coulombWallFvPatchVectorField::coulombWallFvPatchVectorField
     }
     patchType() = dict.lookupOrDefault<word>("patchType", word::null);
 
-    // The wall does not move; a restart keeps the fraction it wrote, a
+    // The wall does not move (partialSlip writes its refValue: a restart
+    // reads it back, zero); a restart keeps the fraction it wrote, a
     // fresh start sticks
     refValue() = Zero;
+    if (dict.found("refValue"))
+    {
+        const vectorField ref("refValue", dict, p.size());
+        if (max(mag(ref)) > 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Dictionary " << dict.name() << ": entry 'refValue' is"
+                << " not zero (max |refValue| " << max(mag(ref)) << "):"
+                << " a coulombWall does not move" << nl
+                << "    allowed: uniform (0 0 0), or leave it out" << nl
+                << exit(FatalIOError);
+        }
+    }
     valueFraction() =
         dict.found("valueFraction")
       ? scalarField("valueFraction", dict, p.size())
