@@ -441,7 +441,14 @@ def claim_nonlocal(preset, pair):
         verdict += ", %s on the dip (%s)" % (
             "agree" if rA > r0 else "disagree",
             "shallower" if rA > r0 else "deeper")
-    return text, verdict, None
+    return text, verdict, (
+        "The reduction shrinks with the resolution: −17, −14 and −13 % at "
+        "N = 96, 128 and 160 (docs/choosing-models.md), a few per cent "
+        "here, so the paper's factor of 2 is not a resolved result of "
+        "this model. The courant presets also barely feel Hele-Shaw "
+        "friction, which is not explained yet (docs/numerics.md "
+        "\"Hele-Shaw wall friction\", session 14): confirm with a "
+        "second scheme before reading this row as physics.")
 
 
 #: The paper's claims: (claim, the paper's number, measurement at the
@@ -471,8 +478,10 @@ CLAIMS = [
       "2.34 d against 0.955 without; Q̂(42.19)/Q̂(0) = 1.24 against 0.59",
       "agree on the dip, disagree on the large-L value"),
      "F lowers the merged opening (L = 0) most: its outflow jet is the "
-     "fastest and the sink F·u is linear in u. Not run at the accurate "
-     "preset."),
+     "fastest and the sink F·u is linear in u. At the courant presets "
+     "(fast, accurate) F = 1/30 raises Q̂ instead (+5 … +9 %), a scheme "
+     "dependence not yet explained (docs/numerics.md \"Hele-Shaw wall "
+     "friction\", session 14), so those sweeps are not used here."),
     ("Dilatancy φ_g = 0.2 lowers Q̂ by about 20 %", "−20 %",
      claim_dilatancy,
      ("standard: +4.2 % (49.52 against 47.52 at L = 18.75 d); between "

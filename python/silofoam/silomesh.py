@@ -30,20 +30,23 @@ the chord, not the arc; docs/units.md).
 Conical hoppers (``hopperHalfAngle theta;``, axisymmetric only): the
 cylinder's lower part becomes a cone of half-angle theta (from the
 axis) that narrows to the orifice; the vertical wall starts where the
-cone reaches the silo diameter.  A cone does not fit a tensor-product
-block mesh (its cells would shrink with the radius), so silomesh writes
-``system/hopper.geo`` instead of blockMeshDict: gmsh meshes the (r, y)
-half-section in quadrilaterals with the preset's cell sizes (dx_o over
-the orifice and ``refinementMargin`` around it, growing linearly to
-``bulkCellSize`` over the length a geometric growth by
-``expansionRatio`` would take), and extrudeMesh
-(``system/extrudeMeshDict``) rotates it into the same wedge, collapsing
-the axis edges into prisms.  ``mesh_commands`` lists the utilities.
+cone reaches the silo diameter.  A cone does not fit silomesh's
+tensor-product blocks, so silomesh writes the (r, y) half-section
+instead of blockMeshDict, by ``hopperMesh``: ``structured`` (default,
+conemesh.py): ``system/hopper.msh``, the orifice radius in
+dx_o = W/orificeCells cells, rows on arcs about the cone's apex whose
+cells grow with the distance from it, n columns up the cylinder (the
+other graded entries do not apply); ``gmsh``: ``system/hopper.geo``,
+quadrilaterals with the preset's cell sizes (dx_o over the orifice and
+``refinementMargin`` around it, growing linearly to ``bulkCellSize``
+over the length a geometric growth by ``expansionRatio`` would take).
+gmshToFoam reads either, and extrudeMesh (``system/extrudeMeshDict``)
+rotates it into the same wedge, collapsing the axis edges into prisms.
+``mesh_commands`` lists the utilities.
 silomesh adds ``transposeAtWalls zero`` to presetNumerics for these
 meshes (without it the converged scheme diverges at the cone wall).
-Their flow rates are not yet resolution-independent except at 30
-degrees (docs/numerics.md "The conical hopper"); silomesh says so when
-it writes one.
+Their flow rates are not yet resolution-independent (docs/numerics.md
+"The conical hopper"); silomesh says so when it writes one.
 
 Resolution: a ``preset`` name, an explicit uniform ``cellsAcross N``, or
 an explicit graded mesh (exactly one of the three; a graded preset may
@@ -396,7 +399,7 @@ class SiloGeometry:
         self.L = None
         self.graded = dict(graded) if graded is not None else None
         self.hopper = None
-        conical = hopperHalfAngle is not None     # meshed by gmsh
+        conical = hopperHalfAngle is not None     # meshed from the sizes alone
         if self.axisymmetric:
             self._axis_openings(separation, cellsAcross, graded)
         else:
@@ -558,7 +561,7 @@ class SiloGeometry:
         """Tensor-product grading: uniform dx_o over the openings plus the
         margin (in x) and up to the margin (in y), geometric growth by
         at most expansionRatio, then uniform cells of about bulkCellSize.
-        check_fit False (gmsh meshes the hopper from the sizes alone):
+        check_fit False (a hopper is meshed from the sizes alone):
         the blocks need not fit."""
         source = self.source
         if not isinstance(orificeCells, int) or orificeCells < 2:
@@ -1122,9 +1125,9 @@ def main(argv=None):
           % "; ".join(cmd for _, cmd in geo.mesh_commands()))
     if geo.hopper is not None:
         print("silomesh: WARNING: conical hopper flow rates are not yet "
-              "resolution-independent: converged8 and converged16 agree "
-              "within "
-              "0.3 % at 30 degrees, not at 15, 45 or 60 (docs/numerics.md "
+              "resolution-independent: at 30 degrees the structured mesh "
+              "gives 94.7, 122.7 and 134.0 with 16, 32 and 48 cells across "
+              "the orifice (observed order below 1; docs/numerics.md "
               "\"The conical hopper\"); check a resolution pair")
     if mesh:
         return run_mesh_commands(argv[0], geo)
