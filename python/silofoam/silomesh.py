@@ -1127,8 +1127,9 @@ def main(argv=None):
         print("silomesh: WARNING: conical hopper flow rates are not yet "
               "resolution-independent: at 30 degrees the structured mesh "
               "gives 94.7, 122.7 and 134.0 with 16, 32 and 48 cells across "
-              "the orifice (observed order below 1; docs/numerics.md "
-              "\"The conical hopper\"); check a resolution pair")
+              "the orifice and 4 outer iterations, 170.3 at accurate (40 "
+              "cells, 8 iterations; docs/numerics.md \"The conical "
+              "hopper\"); check a resolution pair")
     if mesh:
         return run_mesh_commands(argv[0], geo)
     return 0
