@@ -45,6 +45,7 @@ import pytest
 from conftest import MEDIUM, ROOT
 from foamcase import (read_internal_scalar, read_internal_vector, run,
                       write_dict)
+from silocase import edit
 from unit.test_rheometer import make_rheometer_case
 from silofoam import silomesh
 
@@ -193,7 +194,7 @@ def test_hele_shaw_refused_on_wedge(case_dir):
 def test_extensions_run_on_the_wedge(model):
     """Nonlocal fluidity and dilatancy on the cylinder, t = 0 ... 1: the
     run completes, the grains drain and the grain mass balance closes."""
-    from silocase import DILATANCY_ON, edit, silo_case
+    from silocase import DILATANCY_ON, silo_case
     from silofoam import flowrate
     case = silo_case("test_axisymmetric", "extension_" + model,
                      tutorial="cylinder", control={"endTime": 1},
@@ -217,7 +218,7 @@ def test_wedge_restart_and_parallel():
     """The cylinder, t = 0 ... 1: a restart from t = 0.5 repeats the run
     exactly (1e-12), and 2 ranks (decomposePar, split in r) give the serial
     Q_hat (t = 0.5 ... 1) within 0.5 % with the mass balance closed."""
-    from silocase import (edit, max_relative_difference, silo_case,
+    from silocase import (max_relative_difference, silo_case,
                           silo_fields)
     from silofoam import flowrate
     serial = silo_case("test_axisymmetric", "wedge_serial",
@@ -261,6 +262,17 @@ def hopper_case(case, angle, extra=""):
                       text)
     with open(path, "w") as f:
         f.write(text + "hopperHalfAngle %s;\n%s" % (angle, extra))
+
+
+def fill_to(case, end):
+    """A meshed hopper case to run from rest to t = end: controlDict's end
+    time, ascii writes every 0.5, 0 from 0.orig, setFields."""
+    for key, value in (("endTime", end), ("writeInterval", 0.5),
+                       ("writeFormat", "ascii")):
+        edit(case, "system/controlDict", r"(?m)^%s\s+[^;]+;" % key,
+             "%s %s;" % (key, value))
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    run("setFields", case, log="log.setFields")
 
 
 @pytest.mark.parametrize("angle, mesh", [(15, "structured"),
@@ -389,17 +401,7 @@ def test_conical_hopper_wall_traction(case_dir, traction):
         with open(numerics, "w") as f:
             f.write(text.replace("transposeAtWalls zero;",
                                  "transposeAtWalls %s;" % traction))
-    control = os.path.join(case, "system", "controlDict")
-    with open(control) as f:
-        text = f.read()
-    for key, value in (("endTime", "1.5"), ("writeInterval", "0.5"),
-                       ("writeFormat", "ascii")):
-        text = re.sub(r"(?m)^%s\s+[^;]+;" % key, "%s %s;" % (key, value),
-                      text)
-    with open(control, "w") as f:
-        f.write(text)
-    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
-    run("setFields", case, log="log.setFields")
+    fill_to(case, 1.5)
     if traction == "zero":
         run("granularInterFoam", case, log="log.granularInterFoam")
         alpha = read_internal_scalar(os.path.join(case, "1.5",
@@ -443,24 +445,10 @@ def test_structured_hopper_passes_the_start(case_dir, angle):
     from silofoam import flowrate
     case = os.path.join(case_dir, "hopper")
     hopper_case(case, angle)
-    path = os.path.join(case, "system", "siloDict")
-    with open(path) as f:
-        text = f.read()
-    with open(path, "w") as f:
-        f.write(re.sub(r"(?m)^preset\s+[^;]+;", "preset accurate;", text))
+    edit(case, "system/siloDict", r"(?m)^preset\s+[^;]+;", "preset accurate;")
     run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
         log="log.silomesh")
-    control = os.path.join(case, "system", "controlDict")
-    with open(control) as f:
-        text = f.read()
-    for key, value in (("endTime", "1"), ("writeInterval", "0.5"),
-                       ("writeFormat", "ascii")):
-        text = re.sub(r"(?m)^%s\s+[^;]+;" % key, "%s %s;" % (key, value),
-                      text)
-    with open(control, "w") as f:
-        f.write(text)
-    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
-    run("setFields", case, log="log.setFields")
+    fill_to(case, 1)
     run("granularInterFoam", case, log="log.granularInterFoam")
     alpha = read_internal_scalar(os.path.join(case, "1", "alpha.grains"))
     res, _ = flowrate.analyse(case, ["outlet"], t_skip=0.5)

@@ -56,14 +56,19 @@ COURANT_NUMERICS = dict(silomesh.SCHEMES["courant"]["numerics"])
 
 
 def make_bagnold_case(path, face_viscosity="linear", scheme="viscousLimit"):
-    theta = math.atan(TAN_THETA)
+    make_incline_case(path, TAN_THETA, H_GRAIN, H_DOMAIN, NY, END, END / 3,
+                      0.1, {"type": "noSlip"}, face_viscosity, scheme)
+
+
+def make_incline_case(path, tan, h_grain, h_domain, ny, end, write, max_dt,
+                      bed, face_viscosity, scheme):
+    """A periodic layer of grains of depth h_grain on a bed inclined at
+    atan(tan), air above to h_domain and a no-slip lid, ny cells up;
+    gravity along the slope as the explicit body force; the bed's U
+    condition bed; the viscous-limit or the courant scheme's coupling and
+    numerics."""
+    theta = math.atan(tan)
     g = (math.sin(theta), -math.cos(theta), 0.0)
-    patches = {
-        "sides": ("cyclic", ["xmin", "xmax"], {"neighbourPatch": "sides"}),
-        "bed": ("wall", ["ymin"], {}),
-        "lid": ("wall", ["ymax"], {}),
-        "frontAndBack": ("empty", ["zmin", "zmax"], {}),
-    }
     # cyclic needs neighbourPatch of its own half: split into two patches
     patches = {
         "left": ("cyclic", ["xmin"], {"neighbourPatch": "right"}),
@@ -73,12 +78,12 @@ def make_bagnold_case(path, face_viscosity="linear", scheme="viscousLimit"):
         "frontAndBack": ("empty", ["zmin", "zmax"], {}),
     }
     write_dict(os.path.join(path, "system", "blockMeshDict"),
-               block_box(1, NY, 1, 10.0, H_DOMAIN, 1.0, patches))
+               block_box(1, ny, 1, 10.0, h_domain, 1.0, patches))
     write_dict(os.path.join(path, "system", "controlDict"),
-               control(END, 1e-3, END / 3, 0.1))
+               control(end, 1e-3, write, max_dt))
     granular = {"bodyForceDirection": "(1 0 0)",
                 "faceViscosity": face_viscosity}
-    pimple = {"pRefPoint": "(5 %r 0.5)" % (H_DOMAIN - 0.1), "pRefValue": 0}
+    pimple = {"pRefPoint": "(5 %r 0.5)" % (h_domain - 0.1), "pRefValue": 0}
     if scheme == "courant":
         granular.update(COURANT_NUMERICS)
         granular["faceViscosity"] = face_viscosity
@@ -88,8 +93,8 @@ def make_bagnold_case(path, face_viscosity="linear", scheme="viscousLimit"):
     cyc = {"type": "cyclic"}
     empty = {"type": "empty"}
     fill_fields(
-        path, H_GRAIN, 10.0,
-        {"left": cyc, "right": cyc, "bed": wall, "lid": wall,
+        path, h_grain, 10.0,
+        {"left": cyc, "right": cyc, "bed": bed, "lid": wall,
          "frontAndBack": empty},
         {"left": cyc, "right": cyc,
          "bed": {"type": "fixedFluxPressure", "value": "uniform 0"},

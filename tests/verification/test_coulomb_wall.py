@@ -48,9 +48,8 @@ import numpy as np
 import pytest
 
 from conftest import MEDIUM
-from foamcase import block_box, read_internal_vector, run, write_dict
-from silofoam import silomesh
-from solvercase import control, fill_fields, write_common
+from foamcase import read_internal_vector, run
+from verification.test_bagnold import make_incline_case
 
 TAN = 0.5
 H_GRAIN = 10.0
@@ -63,23 +62,8 @@ COS, SIN = 1 / math.sqrt(1 + TAN ** 2), TAN / math.sqrt(1 + TAN ** 2)
 
 
 def make_case(path, bed):
-    g = (SIN, -COS, 0.0)
-    patches = {
-        "left": ("cyclic", ["xmin"], {"neighbourPatch": "right"}),
-        "right": ("cyclic", ["xmax"], {"neighbourPatch": "left"}),
-        "bed": ("wall", ["ymin"], {}),
-        "lid": ("wall", ["ymax"], {}),
-        "frontAndBack": ("empty", ["zmin", "zmax"], {}),
-    }
-    write_dict(os.path.join(path, "system", "blockMeshDict"),
-               block_box(1, NY, 1, 10.0, H_DOMAIN, 1.0, patches))
-    write_dict(os.path.join(path, "system", "controlDict"),
-               control(END, 1e-3, END / 2, MAX_DT))
-    granular = dict(silomesh.SCHEMES["courant"]["numerics"],
-                    bodyForceDirection="(1 0 0)")
-    pimple = dict(silomesh.SCHEMES["courant"]["solution"],
-                  pRefPoint="(5 %r 0.5)" % (H_DOMAIN - 0.1), pRefValue=0)
-    write_common(path, g, granular=granular, pimple_extra=pimple)
+    make_incline_case(path, TAN, H_GRAIN, H_DOMAIN, NY, END, END / 2, MAX_DT,
+                      bed, "harmonic", "courant")
     # no relax(1): it would tie the sliding bed cells to the previous
     # outer iterate (docs/numerics.md "Session 14")
     fv = os.path.join(path, "system", "fvSolution")
@@ -87,17 +71,6 @@ def make_case(path, bed):
         text = f.read()
     with open(fv, "w") as f:
         f.write(re.sub(r"(?ms)^relaxationFactors\s*\{.*?^\}\n?", "", text))
-    cyc, empty = {"type": "cyclic"}, {"type": "empty"}
-    fill_fields(
-        path, H_GRAIN, 10.0,
-        {"left": cyc, "right": cyc, "bed": bed, "lid": {"type": "noSlip"},
-         "frontAndBack": empty},
-        {"left": cyc, "right": cyc,
-         "bed": {"type": "fixedFluxPressure", "value": "uniform 0"},
-         "lid": {"type": "fixedFluxPressure", "value": "uniform 0"},
-         "frontAndBack": empty},
-        {"left": cyc, "right": cyc, "bed": {"type": "zeroGradient"},
-         "lid": {"type": "zeroGradient"}, "frontAndBack": empty})
 
 
 def coulomb(mu_w, extra=None):
