@@ -445,10 +445,7 @@ def claim_nonlocal(preset, pair):
         "The reduction shrinks with the resolution: −17, −14 and −13 % at "
         "N = 96, 128 and 160 (docs/choosing-models.md), a few per cent "
         "here, so the paper's factor of 2 is not a resolved result of "
-        "this model. The courant presets also barely feel Hele-Shaw "
-        "friction, which is not explained yet (docs/numerics.md "
-        "\"Hele-Shaw wall friction\", session 14): confirm with a "
-        "second scheme before reading this row as physics.")
+        "this model.")
 
 
 #: The paper's claims: (claim, the paper's number, measurement at the
@@ -476,12 +473,15 @@ CLAIMS = [
      "Q̂(L)/Q̂(0) at large L", claim_wall_friction,
      ("standard, F = 1/30 (paper 0.5): min Q̂(L)/Q̂(42.19) = 0.737 at "
       "2.34 d against 0.955 without; Q̂(42.19)/Q̂(0) = 1.24 against 0.59",
-      "agree on the dip, disagree on the large-L value"),
-     "F lowers the merged opening (L = 0) most: its outflow jet is the "
-     "fastest and the sink F·u is linear in u. At the courant presets "
-     "(fast, accurate) F = 1/30 raises Q̂ instead (+5 … +9 %), a scheme "
-     "dependence not yet explained (docs/numerics.md \"Hele-Shaw wall "
-     "friction\", session 14), so those sweeps are not used here."),
+      "not determined: the time scheme decides (standard: agree on the "
+      "dip, disagree on the large-L value)"),
+     "The standard preset's −28 % is mostly its PISO steps, under which "
+     "the sink makes the slow cells jitter: at N = 96 the same mesh "
+     "gives −22.9 % with PISO and −4.9 % with 4 outer iterations; with "
+     "converged steps F = 1/30 changes Q̂ by −5 … −2 % (linear face "
+     "viscosity) or +8 … +10 % (harmonic, N = 96 … 160; docs/numerics.md "
+     "\"Session 15\"). The courant presets' sweeps are not used until "
+     "the two agree."),
     ("Dilatancy φ_g = 0.2 lowers Q̂ by about 20 %", "−20 %",
      claim_dilatancy,
      ("standard: +4.2 % (49.52 against 47.52 at L = 18.75 d); between "

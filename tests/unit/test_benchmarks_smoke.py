@@ -24,6 +24,7 @@ EXPECT = {
     "cost_extensions.sh": "all ",
     "cost_muI.py": "ratio granularInterFoam/interFoam:",
     "full_drain.sh": "full drain: PASS",
+    "hele_shaw_schemes.sh": "smoke_hele_shaw_schemes (courant N = 32",
     "paper_figures.py": "| mu(I), medium friction | ",
     "parallel_speedup.sh": "speed-up",
     "silo_case.sh": "mass balance: max relative error",

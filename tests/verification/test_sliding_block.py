@@ -25,6 +25,9 @@ courant scheme's (SIMPLEC, 4 outer iterations, silomesh.SCHEMES), whose
 outer iterations re-evaluate the lagged 1/|u|: measured, the error at
 t_stop/4000 falls from 1.6e-3 to 7.5e-5 U0, and at t_stop/4 the block
 has 1e-4 U0 left at 1.25 t_stop, against 0.14 U0 with PISO.
+With one PISO step per deltaT the solver warns that a Hele-Shaw flow
+rate then depends on the time scheme; with the outer iterations it does
+not.
 """
 
 import glob
@@ -125,6 +128,11 @@ def test_sliding_block_stops_linearly(case_dir, scheme):
     assert abs(t_stop - T_STOP) <= 0.01 * T_STOP
     assert after.min() >= 0 and after.max() <= 1e-6 * U0
     assert np.abs(uy).max() <= 1e-9
+    # one PISO step per deltaT with the sink: the solver warns
+    # (docs/numerics.md "Session 15"); converged steps: it does not
+    log = open(os.path.join(case_dir, "log.granularInterFoam")).read()
+    warned = "Hele-Shaw wall friction with PIMPLE nOuterCorrectors 1" in log
+    assert warned == (scheme == "viscousLimit"), log[-3000:]
 
 
 @pytest.mark.parametrize("scheme", ["viscousLimit", "courant"])

@@ -103,6 +103,20 @@ int main(int argc, char *argv[])
     // controls (the initial fields are checked as read, createFields.H)
     startupChecks::checkSolutionControls(mesh, alpha1.name());
 
+    // One PISO step per deltaT makes the Hele-Shaw sink's slow cells
+    // jitter, and most of its effect on Q is then the splitting
+    // (docs/numerics.md "Session 15")
+    if (wallFriction->active() && pimple.nCorrPIMPLE() == 1)
+    {
+        WarningInFunction
+            << "Hele-Shaw wall friction with PIMPLE nOuterCorrectors 1:"
+            << " the flow rate then depends on the time scheme (-23 % with"
+            << " one PISO step, -5 % with 4 outer iterations, on the same"
+            << " silo; docs/numerics.md \"Session 15\"). Use"
+            << " nOuterCorrectors >= 4 (the courant presets) where the"
+            << " flow rate matters." << nl << endl;
+    }
+
     const solutionGuard guard(mesh, g, maxCo);
 
     // Converged time steps (PIMPLE nOuterCorrectors > 1): the change of

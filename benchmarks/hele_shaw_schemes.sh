@@ -1,0 +1,89 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# The two-orifice silo with or without Hele-Shaw wall friction under one
+# time scheme and its variants, for the table of docs/numerics.md
+# "Session 15: the Hele-Shaw effect depends on the time scheme".
+#
+#   benchmarks/hele_shaw_schemes.sh NAME SCHEME N F [VARIANT ...]
+#   e.g. benchmarks/hele_shaw_schemes.sh vl_F viscousLimit 96 0.0333333
+#        benchmarks/hele_shaw_schemes.sh c_lin_F courant 96 0.0333333 linear
+#   benchmarks/hele_shaw_schemes.sh --smoke   (32 cells to t = 1: does it run?)
+#
+# SCHEME: viscousLimit or courant (silomesh's scheme on a uniform mesh of N
+# cells across); F: the HeleShaw F (0: wallFriction none).  VARIANTs change
+# one element of the scheme:
+#   linear | harmonic   faceViscosity
+#   ddtstd              ddtFluxCorrection standard
+#   cellgrad            transposeAtWalls cellGradient
+#   stab0               transposeStabilisation 0
+#   piso                1 outer iteration, 3 correctors, not consistent
+#   outer4              4 outer iterations, consistent yes
+#   dtX                 maxDeltaT X
+# Works in benchmarks/_work/NAME, t = 0 ... 16 from rest; prints the wall
+# time and Q_hat over t >= 8 (t >= endTime/2 for the smoke run).  Every
+# edit must match: a tutorial changed since fails loudly.
+#------------------------------------------------------------------------------
+set -e
+root="$(cd "$(dirname "$0")/.." && pwd -P)"
+. "$root/etc/bashrc"
+tEnd=16
+if [ "${1:-}" = "--smoke" ]; then
+    set -- smoke_hele_shaw_schemes courant 32 0.0333333 linear
+    tEnd=1
+fi
+[ $# -ge 4 ] || { sed -n 7,11p "$0"; exit 2; }
+name=$1 scheme=$2 N=$3 F=$4
+shift 4
+case="$root/benchmarks/_work/$name"
+rm -rf "$case"; mkdir -p "$(dirname "$case")"
+cp -r "$root/tutorials/silo/twoOrifice" "$case"; cd "$case"
+# set KEY VALUE FILE: replace the entry 'KEY ...;' of FILE, which must exist
+set_entry() {
+    grep -q "^ *$1 " "$3" \
+        || { echo "hele_shaw_schemes.sh: no entry $1 in $3" >&2; exit 1; }
+    sed -i "s/^\( *\)$1 [^;]*;/\1$1 $2;/" "$3"
+}
+grep -q "^preset " system/siloDict \
+    || { echo "hele_shaw_schemes.sh: no preset in siloDict" >&2; exit 1; }
+sed -i "s/^preset .*/cellsAcross $N;\nscheme $scheme;/" system/siloDict
+set_entry endTime "$tEnd" system/controlDict
+if [ "$F" != 0 ]; then
+    /usr/bin/python3 - "$F" <<'PY'
+import re
+import sys
+path = "constant/granularProperties"
+text = open(path).read()
+text, n = re.subn(r"(?ms)^wallFriction\s*\{.*?^\}",
+                  "wallFriction\n{\n    type HeleShaw;\n    F    %s;\n}"
+                  % sys.argv[1], text)
+if n != 1:
+    sys.exit("hele_shaw_schemes.sh: no wallFriction block in " + path)
+open(path, "w").write(text)
+PY
+fi
+/usr/bin/python3 -m silofoam.silomesh . > log.silomesh
+for v in "$@"; do
+    case $v in
+    linear|harmonic) set_entry faceViscosity "$v" system/presetNumerics ;;
+    ddtstd) set_entry ddtFluxCorrection standard system/presetNumerics ;;
+    cellgrad) set_entry transposeAtWalls cellGradient system/presetNumerics ;;
+    stab0) set_entry transposeStabilisation 0 system/presetNumerics ;;
+    piso)
+        set_entry nOuterCorrectors 1 system/presetSolution
+        set_entry nCorrectors 3 system/presetSolution
+        sed -i "/^consistent /d" system/presetSolution ;;
+    outer4)
+        set_entry nOuterCorrectors 4 system/presetSolution
+        grep -q "^consistent " system/presetSolution \
+            || echo "consistent yes;" >> system/presetSolution
+        set_entry consistent yes system/presetSolution ;;
+    dt*) set_entry maxDeltaT "${v#dt}" system/presetControls ;;
+    *) echo "hele_shaw_schemes.sh: unknown variant $v" >&2; exit 2 ;;
+    esac
+done
+blockMesh > log.blockMesh; cp -r 0.orig 0; setFields > log.setFields
+start=$(date +%s)
+granularInterFoam > log.granularInterFoam 2>&1
+echo "$name ($scheme N = $N, F = $F${*:+, $*}): wall $(( $(date +%s) - start )) s"
+skip=$(/usr/bin/python3 -c "print(min(8.0, $tEnd/2))")
+siloFlowRate . --skip "$skip" | grep -v "^wrote "
