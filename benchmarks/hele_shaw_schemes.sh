@@ -34,15 +34,9 @@ fi
 [ $# -ge 4 ] || { sed -n 7,11p "$0"; exit 2; }
 name=$1 scheme=$2 N=$3 F=$4
 shift 4
-case="$root/benchmarks/_work/$name"
-rm -rf "$case"; mkdir -p "$(dirname "$case")"
-cp -r "$root/tutorials/silo/twoOrifice" "$case"; cd "$case"
-# set KEY VALUE FILE: replace the entry 'KEY ...;' of FILE, which must exist
-set_entry() {
-    grep -q "^ *$1 " "$3" \
-        || { echo "hele_shaw_schemes.sh: no entry $1 in $3" >&2; exit 1; }
-    sed -i "s/^\( *\)$1 [^;]*;/\1$1 $2;/" "$3"
-}
+script=hele_shaw_schemes.sh
+. "$root/benchmarks/lib/silocase.sh"
+copy_silo "$name"
 grep -q "^preset " system/siloDict \
     || { echo "hele_shaw_schemes.sh: no preset in siloDict" >&2; exit 1; }
 sed -i "s/^preset .*/cellsAcross $N;\nscheme $scheme;/" system/siloDict
@@ -81,9 +75,4 @@ for v in "$@"; do
     *) echo "hele_shaw_schemes.sh: unknown variant $v" >&2; exit 2 ;;
     esac
 done
-blockMesh > log.blockMesh; cp -r 0.orig 0; setFields > log.setFields
-start=$(date +%s)
-granularInterFoam > log.granularInterFoam 2>&1
-echo "$name ($scheme N = $N, F = $F${*:+, $*}): wall $(( $(date +%s) - start )) s"
-skip=$(/usr/bin/python3 -c "print(min(8.0, $tEnd/2))")
-siloFlowRate . --skip "$skip" | grep -v "^wrote "
+run_silo "$name ($scheme N = $N, F = $F${*:+, $*})" "$tEnd"

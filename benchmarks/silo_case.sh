@@ -17,14 +17,9 @@ root="$(cd "$(dirname "$0")/.." && pwd -P)"
 [ "${1:-}" = "--smoke" ] && set -- smoke_silo_case 32 1 1800 5 140
 [ $# -eq 6 ] || { sed -n 5,8p "$0"; exit 2; }
 name=$1 N=$2 tEnd=$3 etaMax=$4 visc=$5 fill=$6
-case="$root/benchmarks/_work/$name"
-rm -rf "$case"; mkdir -p "$(dirname "$case")"
-cp -r "$root/tutorials/silo/twoOrifice" "$case"; cd "$case"
-# set KEY VALUE FILE: replace the entry 'KEY ...;' of FILE, which must exist
-set_entry() {
-    grep -q "^ *$1 " "$3" || { echo "silo_case.sh: no entry $1 in $3" >&2; exit 1; }
-    sed -i "s/^\( *\)$1 [^;]*;/\1$1 $2;/" "$3"
-}
+script=silo_case.sh
+. "$root/benchmarks/lib/silocase.sh"
+copy_silo "$name"
 sed -i "s/^preset .*/cellsAcross $N;/" system/siloDict
 set_entry cellsAcross "$N" system/siloDict
 set_entry fillHeight "$fill" system/siloDict
@@ -33,9 +28,4 @@ set_entry writeInterval "$tEnd" system/controlDict
 set_entry etaMax "$etaMax" constant/transportProperties
 /usr/bin/python3 -m silofoam.silomesh . > log.silomesh
 set_entry maxViscousNo "$visc" system/presetControls   # written by silomesh
-blockMesh > log.blockMesh; cp -r 0.orig 0; setFields > log.setFields
-start=$(date +%s)
-granularInterFoam > log.granularInterFoam 2>&1
-echo "$name: wall $(( $(date +%s) - start )) s"
-skip=$(/usr/bin/python3 -c "print(min(8.0, $tEnd/2))")
-siloFlowRate . --skip "$skip" | grep -v "^wrote "
+run_silo "$name" "$tEnd"
