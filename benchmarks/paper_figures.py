@@ -373,10 +373,15 @@ def _relative(folders, base, preset, pair):
             for v in p if v in b}
 
 
+def _signed(x):
+    """x with one decimal and its sign, the minus as the tables' −."""
+    return ("%+.1f" % x).replace("-", "−")
+
+
 def _percent(rel):
-    return ", ".join("%+.1f %% at L = %g d%s" % (
-        100 * (r - 1), v, "" if r0 is None else
-        " (%+.1f %% at the limits)" % (100 * (r0 - 1)))
+    return ", ".join("%s %% at L = %g d%s" % (
+        _signed(100 * (r - 1)), v, "" if r0 is None else
+        " (%s %% at the limits)" % _signed(100 * (r0 - 1)))
         for v, (r, r0) in rel.items())
 
 

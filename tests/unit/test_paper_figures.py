@@ -125,11 +125,11 @@ def test_extension_claims_measured(tmp_path, monkeypatch):
     assert "Q̂(42.1875)/Q̂(0) = 0.640 against 0.640" in got[0]
     assert got[1] == "agree"
     text, verdict, _ = figs.claim_dilatancy("accurate", None)
-    assert text == ("φ_g = 0.2 against φ_g = 0: -20.0 % at L = 9.375 d, "
-                    "-10.0 % at L = 42.1875 d"), text
+    assert text == ("φ_g = 0.2 against φ_g = 0: −20.0 % at L = 9.375 d, "
+                    "−10.0 % at L = 42.1875 d"), text
     assert verdict == "disagree"
     text, verdict, _ = figs.claim_nonlocal("accurate", None)
-    assert "-47.7 % at L = 4.6875 d" in text and "-50.0 % at L = 42.1875 d" \
+    assert "−47.7 % at L = 4.6875 d" in text and "−50.0 % at L = 42.1875 d" \
         in text, text
     assert "min Q̂(L)/Q̂(42.1875) over L = 4.6875, 9.375 d: 0.980 against " \
         "0.906 for μ(I)" in text, text
@@ -143,4 +143,4 @@ def test_extension_claims_measured(tmp_path, monkeypatch):
         "disagree on the dip, disagree on the large-L value"
     lines = figs.comparison("accurate", None, str(tmp_path / "c.md"))
     row = [l for l in lines if l.startswith("| Dilatancy")][0]
-    assert "| accurate: φ_g = 0.2 against φ_g = 0: -20.0 %" in row, row
+    assert "| accurate: φ_g = 0.2 against φ_g = 0: −20.0 %" in row, row
