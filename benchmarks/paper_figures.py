@@ -482,11 +482,13 @@ CLAIMS = [
       "dip, disagree on the large-L value)"),
      "The standard preset's −28 % is mostly its PISO steps, under which "
      "the sink makes the slow cells jitter: at N = 96 the same mesh "
-     "gives −22.9 % with PISO and −4.9 % with 4 outer iterations; with "
-     "converged steps F = 1/30 changes Q̂ by −5 … −2 % (linear face "
-     "viscosity) or +8 … +10 % (harmonic, N = 96 … 160; docs/numerics.md "
-     "\"Session 15\"). The courant presets' sweeps are not used until "
-     "the two agree."),
+     "gives −22.9 % with PISO and −4.9 % with 4 outer iterations. With "
+     "converged steps F = 1/30 raises Q̂ by about 8 % (harmonic face "
+     "viscosity, N = 96 … 160; the linear one climbs to it: −1.7, +1.6, "
+     "+3.6 % at N = 96, 128, 160; docs/numerics.md \"Session 15\"), "
+     "against the paper's fall. The accurate sweep agrees (+5 … +9 %) "
+     "but its L = 42.19 d is not steady by t = 16, so it is not used "
+     "yet."),
     ("Dilatancy φ_g = 0.2 lowers Q̂ by about 20 %", "−20 %",
      claim_dilatancy,
      ("standard: +4.2 % (49.52 against 47.52 at L = 18.75 d); between "
