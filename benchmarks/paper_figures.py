@@ -487,8 +487,8 @@ CLAIMS = [
      "viscosity, N = 96 … 160; the linear one climbs to it: −1.7, +1.6, "
      "+3.6 % at N = 96, 128, 160; docs/numerics.md \"Session 15\"), "
      "against the paper's fall. The accurate sweep agrees (+5 … +9 %) "
-     "but its L = 42.19 d is not steady by t = 16, so it is not used "
-     "yet."),
+     "but its L = 42.19 d starts up slowly (still rising at t = 24, past "
+     "the base by t ≈ 20), so it is not used yet."),
     ("Dilatancy φ_g = 0.2 lowers Q̂ by about 20 %", "−20 %",
      claim_dilatancy,
      ("standard: +4.2 % (49.52 against 47.52 at L = 18.75 d); between "
