@@ -42,18 +42,9 @@ grep -q "^preset " system/siloDict \
 sed -i "s/^preset .*/cellsAcross $N;\nscheme $scheme;/" system/siloDict
 set_entry endTime "$tEnd" system/controlDict
 if [ "$F" != 0 ]; then
-    /usr/bin/python3 - "$F" <<'PY'
-import re
-import sys
-path = "constant/granularProperties"
-text = open(path).read()
-text, n = re.subn(r"(?ms)^wallFriction\s*\{.*?^\}",
-                  "wallFriction\n{\n    type HeleShaw;\n    F    %s;\n}"
-                  % sys.argv[1], text)
-if n != 1:
-    sys.exit("hele_shaw_schemes.sh: no wallFriction block in " + path)
-open(path, "w").write(text)
-PY
+    /usr/bin/python3 -c "from silofoam.sweep import _set_block
+_set_block('constant/granularProperties', 'wallFriction',
+           'type HeleShaw; F $F;')"
 fi
 /usr/bin/python3 -m silofoam.silomesh . > log.silomesh
 for v in "$@"; do
