@@ -47,6 +47,11 @@ BEV = "beverloo"
 # Beverloo fits use W >= 7 d (docs/numerics.md)
 FIT_WMIN = 7.0
 
+# with wall friction the widely spaced orifices start up slowly (at fast,
+# L = 42.19 d rises until t ~ 34, then holds to t = 64; docs/numerics.md
+# "Session 16"): these sweeps run to t = 40 and are fitted over t >= 32
+WALL_WINDOW = " --end-time 40 --skip 32"
+
 # figure: (kind, title, [(label, [sweep folders], command)])
 FIGURES = {
     "beverloo": (BEV, "Single orifice: Beverloo (paper Fig. beverloo)", [
@@ -60,9 +65,9 @@ FIGURES = {
     "dip_wall_friction": (DIP, "Dip with Hele-Shaw wall friction", [
         ("F = 0", ["dip_medium"], SWEEP + " dip"),
         ("F = 1/30 (paper 0.5)", ["dip_medium_F0.0333"],
-         SWEEP + " dip --wall-friction 0.0333333333333"),
+         SWEEP + " dip --wall-friction 0.0333333333333" + WALL_WINDOW),
         ("F = 1/15 (paper 1)", ["dip_medium_F0.0667"],
-         SWEEP + " dip --wall-friction 0.0666666666667")]),
+         SWEEP + " dip --wall-friction 0.0666666666667" + WALL_WINDOW)]),
     "dip_dilatancy": (DIP, "Dip with dilatancy", [
         ("phi_g = 0", ["dip_medium"], SWEEP + " dip"),
         ("phi_g = 0.1", ["dip_medium_phiG0.1"], SWEEP + " dip --phi-g 0.1"),
@@ -92,6 +97,26 @@ FIGURES = {
         ("nonlocal + dilatancy", ["beverloo_phiG0.2_A0.5_flowing6"],
          SWEEP + " beverloo --nonlocal-A 0.5 --phi-g 0.2 --flowing-start 6")]),
 }
+
+
+def curve_window(cmd):
+    """(start, end) of the fit window a curve's sweep command asks for, with
+    silofoam.sweep's defaults: t = 0 ... 16, fitted over t >= 8, or over
+    t >= T + 4 after a flowing start to T."""
+    arg = cmd.split()
+
+    def option(name, default):
+        return float(arg[arg.index(name) + 1]) if name in arg else default
+    flowing = option("--flowing-start", None)
+    return (option("--skip", 8.0 if flowing is None else flowing + 4.0),
+            option("--end-time", 16.0))
+
+
+#: {first sweep folder: its fit window}
+WINDOWS = {folders[0]: curve_window(cmd) for _, _, curves in FIGURES.values()
+           for _, folders, cmd in curves}
+#: a case's window may differ from the asked one by less than a time step
+WINDOW_TOL = 0.05
 
 
 def orifice_cells(preset):
@@ -124,8 +149,9 @@ def sweep_dir(folder, preset=None):
 def points(folders, preset=None):
     """{value: Q_hat} from the sweep folders (globs under run/sweeps, or
     only the first, under run/sweeps/<preset>)."""
-    out = {}
+    out, window = {}, None
     if preset is not None:
+        window = WINDOWS.get(folders[0])
         folders = [os.path.join(preset, folders[0])]
     for pattern in folders:
         for top in sorted(glob.glob(os.path.join(SWEEPS, pattern))):
@@ -144,8 +170,25 @@ def points(folders, preset=None):
                     m = re.search(r"_L([\d.]+)$", name)
                     v = float(m.group(1)) if m else 18.75
                 with open(path) as f:
-                    out.setdefault(v, json.load(f)["Q_hat"])
+                    result = json.load(f)
+                if window is not None:
+                    _check_window(path, result, window)
+                out.setdefault(v, result["Q_hat"])
     return dict(sorted(out.items()))
+
+
+def _check_window(path, result, window):
+    """A preset's case must be fitted over its curve's window: a case run
+    with other settings would enter the figure unseen."""
+    got = result.get("window")
+    if got is None or any(abs(g - w) > WINDOW_TOL
+                          for g, w in zip(got, window)):
+        raise SystemExit("paper_figures.py: %s: fitted over t = %s, but "
+                         "its curve asks for t = %g ... %g; rerun it, or "
+                         "refit it with siloFlowRate --skip %g" % (
+                             path, "%g ... %g" % tuple(got) if got else
+                             "(no window)", window[0], window[1],
+                             window[0]))
 
 
 def measured(folders, preset, pair):
@@ -634,7 +677,8 @@ def main(argv=None):
                 "F/15, docs/units.md). Commands: tutorials/silo/README.md.")
     else:
         head = ("Preset %s (%g cells across an orifice), t = 0 … 16, Q̂ "
-                "fitted over t ≥ 8 (t ≥ 10 for flowing starts); F in 1/d "
+                "fitted over t ≥ 8 (t ≥ 10 for flowing starts; with wall "
+                "friction t = 0 … 40, fitted over t ≥ 32); F in 1/d "
                 "(the paper's F/15, docs/units.md)." % (
                     a.preset, orifice_cells(a.preset)))
         if a.pair:

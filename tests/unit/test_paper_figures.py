@@ -26,12 +26,39 @@ def test_orifice_cells_of_the_presets():
     assert figs.orifice_cells("standard") == pytest.approx(8.0)
 
 
-def _write(top, preset, folder, key, values):
+def _write(top, preset, folder, key, values, window=None):
+    """Synthetic flowRate.json files, fitted over the curve's window unless
+    told otherwise."""
+    window = window or figs.WINDOWS[folder]
     for v, q in values.items():
         case = os.path.join(top, preset, folder, "%s_%g" % (key, v))
         os.makedirs(case)
         with open(os.path.join(case, "flowRate.json"), "w") as f:
-            json.dump({"Q_hat": q}, f)
+            json.dump({"Q_hat": q, "window": list(window)}, f)
+
+
+def test_curve_windows():
+    assert figs.WINDOWS["dip_medium"] == (8.0, 16.0)
+    assert figs.WINDOWS["dip_medium_A0.5_flowing6"] == (10.0, 16.0)
+    # wall friction starts up slowly at large L: run to 40, fit from 32
+    assert figs.WINDOWS["dip_medium_F0.0333"] == (32.0, 40.0)
+    assert "--end-time 40 --skip 32" in " ".join(
+        figs.sweeps(["dip_medium_F0.0667"])["dip_medium_F0.0667"])
+
+
+def test_a_case_fitted_over_another_window_is_refused(tmp_path,
+                                                      monkeypatch):
+    monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
+    _write(str(tmp_path), "accurate", "dip_medium_F0.0333", "separation",
+           {0.0: 98.0}, window=(8.0, 16.0))
+    with pytest.raises(SystemExit) as err:
+        figs.points(["dip_medium_F0.0333"], "accurate")
+    assert ("fitted over t = 8 ... 16, but its curve asks for t = 32 ... 40"
+            in str(err.value))
+    # within a time step of the asked window it is accepted
+    _write(str(tmp_path), "fast", "dip_medium_F0.0333", "separation",
+           {0.0: 97.0}, window=(32.01, 40.0))
+    assert figs.points(["dip_medium_F0.0333"], "fast") == {0.0: 97.0}
 
 
 def test_pair_tables_carry_the_steps(tmp_path, monkeypatch):
