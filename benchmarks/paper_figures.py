@@ -63,7 +63,7 @@ FIGURES = {
         ("high, flowing start", ["dip_high_flowing6", "flowstart_high1*"],
          SWEEP + " dip --friction high --flowing-start 6")]),
     "dip_wall_friction": (DIP, "Dip with Hele-Shaw wall friction", [
-        ("F = 0", ["dip_medium"], SWEEP + " dip"),
+        ("F = 0", ["dip_medium_t40"], SWEEP + " dip" + WALL_WINDOW),
         ("F = 1/30 (paper 0.5)", ["dip_medium_F0.0333"],
          SWEEP + " dip --wall-friction 0.0333333333333" + WALL_WINDOW),
         ("F = 1/15 (paper 1)", ["dip_medium_F0.0667"],
@@ -113,8 +113,13 @@ def curve_window(cmd):
 
 
 #: {first sweep folder: its fit window}
-WINDOWS = {folders[0]: curve_window(cmd) for _, _, curves in FIGURES.values()
-           for _, folders, cmd in curves}
+WINDOWS = {}
+for _, _, _curves in FIGURES.values():
+    for _, _folders, _cmd in _curves:
+        if WINDOWS.setdefault(_folders[0], curve_window(_cmd)) != \
+                curve_window(_cmd):
+            raise AssertionError("FIGURES: sweep %s has two fit windows"
+                                 % _folders[0])
 #: a case's window may differ from the asked one by less than a time step
 WINDOW_TOL = 0.05
 
@@ -435,7 +440,9 @@ SAME_LARGE_L = 0.05
 
 
 def claim_wall_friction(preset, pair):
-    F, base = "dip_medium_F0.0333", "dip_medium"
+    # both over the wall-friction window (the merged orifice, L = 0, is
+    # not steady by t = 16 even without friction)
+    F, base = "dip_medium_F0.0333", "dip_medium_t40"
     dF, d0 = _dip([F], preset, pair), _dip([base], preset, pair)
     pF, _ = measured([F], preset, pair)
     p0, _ = measured([base], preset, pair)
@@ -448,6 +455,8 @@ def claim_wall_friction(preset, pair):
                 dF[3], dF[1], dF[0], "" if dF[2] is None else
                 " (%.3f at the limits)" % dF[2], d0[1], d0[0], topF,
                 large[0], large[1]))
+    text += "; F = 1/30 against F = 0: " + _percent(
+        _relative([F], [base], preset, pair))
     deeper = dF[1] < d0[1]
     same = abs(large[0] / large[1] - 1) <= SAME_LARGE_L
     verdict = ("agree" if deeper and same else

@@ -42,6 +42,7 @@ def test_curve_windows():
     assert figs.WINDOWS["dip_medium_A0.5_flowing6"] == (10.0, 16.0)
     # wall friction starts up slowly at large L: run to 40, fit from 32
     assert figs.WINDOWS["dip_medium_F0.0333"] == (32.0, 40.0)
+    assert figs.WINDOWS["dip_medium_t40"] == (32.0, 40.0)
     assert "--end-time 40 --skip 32" in " ".join(
         figs.sweeps(["dip_medium_F0.0667"])["dip_medium_F0.0667"])
 
@@ -136,6 +137,8 @@ def test_extension_claims_measured(tmp_path, monkeypatch):
     top = str(tmp_path)
     base = {0.0: 100.0, 4.6875: 60.0, 9.375: 58.0, 42.1875: 64.0}
     _write(top, "accurate", "dip_medium", "separation", base)
+    # wall friction is compared with the base over its own window
+    _write(top, "accurate", "dip_medium_t40", "separation", base)
     # F: a deeper dip (50/58 < 58/64) and the same large-L ratio
     _write(top, "accurate", "dip_medium_F0.0333", "separation",
            {0.0: 80.0, 4.6875: 44.0, 9.375: 45.0, 42.1875: 51.2})
@@ -150,6 +153,9 @@ def test_extension_claims_measured(tmp_path, monkeypatch):
     assert "F = 1/30: min Q̂(L)/Q̂(42.1875) = 0.859 at L = 4.6875 d, " \
         "against 0.906 at 9.375 d without" in got[0], got[0]
     assert "Q̂(42.1875)/Q̂(0) = 0.640 against 0.640" in got[0]
+    assert "F = 1/30 against F = 0: −20.0 % at L = 0 d, −26.7 % at " \
+        "L = 4.6875 d, −22.4 % at L = 9.375 d, −20.0 % at L = 42.1875 d" \
+        in got[0], got[0]
     assert got[1] == "agree"
     text, verdict, _ = figs.claim_dilatancy("accurate", None)
     assert text == ("φ_g = 0.2 against φ_g = 0: −20.0 % at L = 9.375 d, "
