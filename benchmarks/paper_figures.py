@@ -475,6 +475,12 @@ def claim_dilatancy(preset, pair):
             "agree" if ok else "disagree", None)
 
 
+#: the nonlocal curves (A, sweep folder), flowing starts
+NONLOCAL_SERIES = [("0.25", "dip_medium_A0.25_flowing6"),
+                   ("0.5", "dip_medium_A0.5_flowing6"),
+                   ("1", "dip_medium_A1_flowing6")]
+
+
 def claim_nonlocal(preset, pair):
     A, base = "dip_medium_A0.5_flowing6", "dip_medium"
     rel = _relative([A], [base], preset, pair)
@@ -498,6 +504,16 @@ def claim_nonlocal(preset, pair):
         verdict += ", %s on the dip (%s)" % (
             "agree" if rA > r0 else "disagree",
             "shallower" if rA > r0 else "deeper")
+        # the same depth along A, where the other A's have these points
+        series = []
+        for a, folder in NONLOCAL_SERIES:
+            pa, _ = measured([folder], preset, pair)
+            if all(v in pa for v in inner + [common[-1]]):
+                series.append("%s %.3f" % (a, min(pa[v] for v in inner)
+                                           / pa[common[-1]]))
+        if len(series) > 1:
+            text += "; the same along A: 0 %.3f, %s" % (r0,
+                                                       ", ".join(series))
     return text, verdict, (
         "The reduction shrinks with the resolution: −17, −14 and −13 % at "
         "N = 96, 128 and 160 (docs/choosing-models.md), a few per cent "
