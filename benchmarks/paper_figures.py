@@ -196,6 +196,22 @@ def _check_window(path, result, window):
                              window[0]))
 
 
+def unsteady(folders, preset):
+    """The values of a curve at preset (its first folder) whose case is
+    not steady (silofoam.flowrate's flag: the halves of its window
+    disagree)."""
+    if preset is None:
+        return set()
+    out = set()
+    for path in glob.glob(os.path.join(SWEEPS, preset, folders[0], "*_*",
+                                       "flowRate.json")):
+        m = re.search(r"_([\d.]+)$", os.path.basename(os.path.dirname(path)))
+        with open(path) as f:
+            if m and json.load(f).get("steady") is False:
+                out.add(float(m.group(1)))
+    return out
+
+
 def measured(folders, preset, pair):
     """({value: Q_hat}, {value: Richardson step}) of one curve's sweep
     folders (points); no steps without a pair."""
@@ -215,25 +231,28 @@ def figure(name, spec, out, preset=None, pair=None):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     kind, title, curves = spec
-    md, missing = ["## %s" % title, ""], []
-    data = [(label,) + measured(folders, preset, pair) + (cmd,)
+    md, missing, marked = ["## %s" % title, ""], [], False
+    data = [(label,) + measured(folders, preset, pair)
+            + (cmd, unsteady(folders, preset))
             for label, folders, cmd in curves]
-    values = sorted({v for _, p, _, _ in data for v in p})
+    values = sorted({v for _, p, _, _, _ in data for v in p})
     if not values:
         return ["## %s" % title, "", "No sweeps yet: " + "; ".join(
-            "`%s`" % c for _, _, _, c in curves), ""]
+            "`%s`" % c for _, _, c in curves), ""]
     key = "L/d" if kind == DIP else "W/d"
     fit_col = kind == BEV
     md += ["| %s | " % key + " | ".join("%g" % v for v in values) + " |"
            + (" Beverloo fit, W ≥ %g d |" % FIT_WMIN if fit_col else ""),
            "|---|" + "---|" * (len(values) + fit_col)]
     fig, ax = plt.subplots(1, 2, figsize=(10.5, 4))
-    for label, p, bar, cmd in data:
+    for label, p, bar, cmd, moving in data:
         if not p:
             missing.append("`%s`" % cmd)
             continue
+        marked |= bool(moving)
         md.append("| %s | " % label + " | ".join(
-            ("%.2f" % p[v] + (" %+.2f" % bar[v] if v in bar else ""))
+            ("%.2f" % p[v] + (" %+.2f" % bar[v] if v in bar else "")
+             + (" †" if v in moving else ""))
             if v in p else "" for v in values) + " |")
         x, q = np.array(list(p)), np.array(list(p.values()))
         e = np.array([bar.get(v, 0.0) for v in p])
@@ -275,6 +294,9 @@ def figure(name, spec, out, preset=None, pair=None):
     fig.savefig(os.path.join(out, name + ".png"), dpi=90)
     plt.close(fig)
     md += ["", "![%s](%s.png)" % (name, name), ""]
+    if marked:
+        md += ["† not steady: the fitted Q̂ of the window's two halves "
+               "differ by more than 2 %.", ""]
     if missing:
         md += ["Missing: " + "; ".join(missing), ""]
     return md

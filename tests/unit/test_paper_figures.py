@@ -26,15 +26,16 @@ def test_orifice_cells_of_the_presets():
     assert figs.orifice_cells("standard") == pytest.approx(8.0)
 
 
-def _write(top, preset, folder, key, values, window=None):
+def _write(top, preset, folder, key, values, window=None, moving=()):
     """Synthetic flowRate.json files, fitted over the curve's window unless
-    told otherwise."""
+    told otherwise, steady but for the values in moving."""
     window = window or figs.WINDOWS[folder]
     for v, q in values.items():
         case = os.path.join(top, preset, folder, "%s_%g" % (key, v))
         os.makedirs(case)
         with open(os.path.join(case, "flowRate.json"), "w") as f:
-            json.dump({"Q_hat": q, "window": list(window)}, f)
+            json.dump({"Q_hat": q, "window": list(window),
+                       "steady": v not in moving}, f)
 
 
 def test_curve_windows():
@@ -65,16 +66,22 @@ def test_a_case_fitted_over_another_window_is_refused(tmp_path,
 def test_pair_tables_carry_the_steps(tmp_path, monkeypatch):
     monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
     _write(str(tmp_path), "accurate", "dip_medium", "separation",
-           {0.0: 100.0, 18.75: 61.34})
+           {0.0: 100.0, 18.75: 61.34}, moving=(0.0,))
     _write(str(tmp_path), "fast", "dip_medium", "separation",
            {0.0: 97.0, 18.75: 59.87})
     spec = figs.FIGURES["dip_friction"]
     md = figs.figure("dip_friction", spec, str(tmp_path), "accurate", "fast")
     row = [l for l in md if l.startswith("| medium |")][0]
-    # (61.34 - 59.87) / (40/16 - 1) = 0.98; (100 - 97) / 1.5 = 2.00
-    assert "61.34 +0.98" in row and "100.00 +2.00" in row, row
+    # (61.34 - 59.87) / (40/16 - 1) = 0.98; (100 - 97) / 1.5 = 2.00; the
+    # case at L = 0 is not steady, so it is marked
+    assert "| 100.00 +2.00 † | 61.34 +0.98 |" in row, row
+    assert any(l.startswith("† not steady") for l in md)
     assert any("Missing" in l and "--friction low" in l for l in md)
     assert os.path.exists(str(tmp_path / "dip_friction.png"))
+    # a figure without any sweep lists their commands
+    md = figs.figure("beverloo", figs.FIGURES["beverloo"], str(tmp_path),
+                     "accurate", "fast")
+    assert md[2] == "No sweeps yet: `python3 -m silofoam.sweep beverloo`", md
 
 
 def test_pair_beverloo_fit_at_the_limits(tmp_path, monkeypatch):
