@@ -461,6 +461,21 @@ ABOUT = 0.05
 SAME_LARGE_L = 0.05
 
 
+#: the wall-friction row's note where its sweeps were measured
+WALL_FRICTION_NOTE = (
+    "Both curves over t = 32 … 40: with friction the tall column starts "
+    "up slowly (at fast, L = 42.19 d rises until t ≈ 34 at fill 140 d; "
+    "at fill 100 d it is steady from t ≈ 12 at the same Q̂), and without "
+    "it the "
+    "merged orifice drifts +2 % after t = 16 (docs/numerics.md \"Session "
+    "16\"). Friction raises Q̂, though, where the paper's lowers it: the "
+    "walls carry part of the weight, and the pressure above the orifices "
+    "falls (\"Session 15\"). The standard preset's −28 % is its PISO "
+    "steps, under which the sink makes the slow cells jitter: at N = 96 "
+    "the same mesh gives −22.9 % with PISO and −4.9 % with 4 outer "
+    "iterations.")
+
+
 def claim_wall_friction(preset, pair):
     # both over the wall-friction window (the merged orifice, L = 0, is
     # not steady by t = 16 even without friction)
@@ -485,7 +500,7 @@ def claim_wall_friction(preset, pair):
                "%s on the dip, %s on the large-L value" % (
                    "agree" if deeper else "disagree",
                    "agree" if same else "disagree"))
-    return text, verdict, None
+    return text, verdict, WALL_FRICTION_NOTE
 
 
 def claim_dilatancy(preset, pair):
@@ -570,15 +585,10 @@ CLAIMS = [
       "2.34 d against 0.955 without; Q̂(42.19)/Q̂(0) = 1.24 against 0.59",
       "not determined: the time scheme decides (standard: agree on the "
       "dip, disagree on the large-L value)"),
-     "The standard preset's −28 % is mostly its PISO steps, under which "
-     "the sink makes the slow cells jitter: at N = 96 the same mesh "
-     "gives −22.9 % with PISO and −4.9 % with 4 outer iterations. With "
-     "converged steps F = 1/30 raises Q̂ by about 8 % (harmonic face "
-     "viscosity, N = 96 … 160; the linear one climbs to it: −1.7, +1.6, "
-     "+3.6 % at N = 96, 128, 160; docs/numerics.md \"Session 15\"), "
-     "against the paper's fall. The accurate sweep agrees (+5 … +9 %) "
-     "but its L = 42.19 d starts up slowly (still rising at t = 24, past "
-     "the base by t ≈ 20), so it is not used yet."),
+     "The standard preset's −28 % is its PISO steps, under which the sink "
+     "makes the slow cells jitter: at N = 96 the same mesh gives −22.9 % "
+     "with PISO and −4.9 % with 4 outer iterations; with converged steps "
+     "F = 1/30 raises Q̂ by about 8 % (docs/numerics.md \"Session 15\")."),
     ("Dilatancy φ_g = 0.2 lowers Q̂ by about 20 %", "−20 %",
      claim_dilatancy,
      ("standard: +4.2 % (49.52 against 47.52 at L = 18.75 d); between "
