@@ -542,15 +542,22 @@ def claim_nonlocal(preset, pair):
             "agree" if rA > r0 else "disagree",
             "shallower" if rA > r0 else "deeper")
         # the same depth along A, where the other A's have these points
-        series = []
+        series, moving = [], []
+        used = inner + [common[-1]]
         for a, folder in NONLOCAL_SERIES:
             pa, _ = measured([folder], preset, pair)
-            if all(v in pa for v in inner + [common[-1]]):
+            if all(v in pa for v in used):
                 series.append("%s %.3f" % (a, min(pa[v] for v in inner)
                                            / pa[common[-1]]))
+                still = sorted(set(used) & unsteady([folder], preset))
+                if still:
+                    moving.append("A = %s at L = %s d" % (
+                        a, ", ".join("%g" % v for v in still)))
         if len(series) > 1:
             text += "; the same along A: 0 %.3f, %s" % (r0,
                                                        ", ".join(series))
+        if moving:
+            text += " (not steady: %s)" % "; ".join(moving)
     return text, verdict, (
         "The reduction shrinks with the resolution: −17, −14 and −13 % at "
         "N = 96, 128 and 160 (docs/choosing-models.md), a few per cent "

@@ -158,7 +158,7 @@ def test_extension_claims_measured(tmp_path, monkeypatch):
            {4.6875: 31.36, 9.375: 31.36, 42.1875: 32.0})
     # A = 1: a deeper dip (18/24); A = 0.25 lacks a point, so it is left out
     _write(top, "accurate", "dip_medium_A1_flowing6", "separation",
-           {4.6875: 20.0, 9.375: 18.0, 42.1875: 24.0})
+           {4.6875: 20.0, 9.375: 18.0, 42.1875: 24.0}, moving=(42.1875,))
     _write(top, "accurate", "dip_medium_A0.25_flowing6", "separation",
            {9.375: 40.0, 42.1875: 44.0})
     got = figs.claim_wall_friction("accurate", None)
@@ -179,7 +179,8 @@ def test_extension_claims_measured(tmp_path, monkeypatch):
     assert "min Q̂(L)/Q̂(42.1875) over L = 4.6875, 9.375 d: 0.980 against " \
         "0.906 for μ(I)" in text, text
     assert text.endswith("; the same along A: 0 0.906, 0.5 0.980, "
-                         "1 0.750"), text
+                         "1 0.750 (not steady: A = 1 at L = 42.1875 d)"), \
+        text
     assert verdict == "agree on the factor, agree on the dip (shallower)"
     # F with a shallower dip and a different large-L value: both disagree
     import shutil
