@@ -466,9 +466,9 @@ WALL_FRICTION_NOTE = (
     "Both curves over t = 32 … 40: with friction the tall column starts "
     "up slowly (at fast, L = 42.19 d rises until t ≈ 34 at fill 140 d; "
     "at fill 100 d it is steady from t ≈ 12 at the same Q̂), and without "
-    "it the "
-    "merged orifice drifts +2 % after t = 16 (docs/numerics.md \"Session "
-    "16\"). Friction raises Q̂, though, where the paper's lowers it: the "
+    "it the merged orifice drifts +2 % after t = 16 (docs/numerics.md "
+    "\"Session 16\"). Friction raises Q̂, though, where the paper's "
+    "lowers it: the "
     "walls carry part of the weight, and the pressure above the orifices "
     "falls (\"Session 15\"). The standard preset's −28 % is its PISO "
     "steps, under which the sink makes the slow cells jitter: at N = 96 "
@@ -562,7 +562,10 @@ def claim_nonlocal(preset, pair):
         "The reduction shrinks with the resolution: −17, −14 and −13 % at "
         "N = 96, 128 and 160 (docs/choosing-models.md), a few per cent "
         "here, so the paper's factor of 2 is not a resolved result of "
-        "this model.")
+        "this model. The dip's trend with A turns with the grid: deeper as "
+        "A grows at standard (0.955, 0.891, 0.748 for A = 0, 0.5, 1), "
+        "shallower here, where the 42.19 d points still fall at t = 16 "
+        "(docs/numerics.md \"Session 16\").")
 
 
 #: The paper's claims: (claim, the paper's number, measurement at the
