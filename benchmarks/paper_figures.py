@@ -38,7 +38,8 @@ SWEEPS = os.path.join(ROOT, "run", "sweeps")
 sys.path.insert(0, os.path.join(ROOT, "python"))
 
 from silofoam.silomesh import PRESETS  # noqa: E402
-from silofoam.sweep import beverloo_fit  # noqa: E402
+from silofoam.sweep import (END_TIME, WINDOW_TOL, beverloo_fit,  # noqa: E402
+                            fit_start)
 
 SWEEP = "python3 -m silofoam.sweep"
 DIP = "dip"
@@ -107,9 +108,9 @@ def curve_window(cmd):
 
     def option(name, default):
         return float(arg[arg.index(name) + 1]) if name in arg else default
-    flowing = option("--flowing-start", None)
-    return (option("--skip", 8.0 if flowing is None else flowing + 4.0),
-            option("--end-time", 16.0))
+    return (fit_start(option("--flowing-start", None),
+                      option("--skip", None)),
+            option("--end-time", END_TIME))
 
 
 #: {first sweep folder: its fit window}
@@ -120,8 +121,6 @@ for _, _, _curves in FIGURES.values():
                 curve_window(_cmd):
             raise AssertionError("FIGURES: sweep %s has two fit windows"
                                  % _folders[0])
-#: a case's window may differ from the asked one by less than a time step
-WINDOW_TOL = 0.05
 
 
 def orifice_cells(preset):
@@ -334,6 +333,8 @@ def run_sweeps(a):
                 argv += ["--values", a.values]
             if a.emit_slurm:
                 argv.append("--emit-slurm")
+            if a.extend:
+                argv.append("--extend")
             print("paper_figures: %s at %s" % (folder, preset), flush=True)
             if sweep.main(argv):
                 raise SystemExit("paper_figures.py: sweep %s at %s failed"
@@ -714,6 +715,9 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("-np", dest="np_", type=int, default=1)
     ap.add_argument("--emit-slurm", action="store_true")
+    ap.add_argument("--extend", action="store_true",
+                    help="--run: cases finished over an earlier window run "
+                    "on to their curve's (silofoam.sweep --extend)")
     ap.add_argument("--smoke", action="store_true",
                     help="two tiny sweeps of its own and their figures in "
                     "benchmarks/_work/smoke_paper_figures: a check that it "

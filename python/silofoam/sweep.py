@@ -8,7 +8,11 @@
 Each value becomes a case folder under the sweep directory (default
 run/sweeps/<name>); cases run concurrently, --jobs at a time (default: the
 number of cores, each case serial unless -np is given), with a progress
-line. A case with flowRate.json is finished and is not run again (resume).
+line. A case with flowRate.json is finished and is not run again (resume);
+one fitted over another window than --end-time and --skip ask for is
+refused, or with --extend run on from its latest time and fitted again
+(the same as a straight run when its old end time is a write time, as the
+tutorials' t = 2, 4, ... are: tests/reliability/test_sweep_extend.py).
 --emit-slurm writes a Slurm job-array script instead of running.
 --orifice-cells n: the --preset's scheme with n cells across each orifice
 (siloDict 'preset P; orificeCells n;'), for a resolution pair.
@@ -220,8 +224,7 @@ def _set_block(path, name, body):
 def case_script(case, np_, flowing_start=None, end_time=None, skip=None):
     solve = "granularInterFoam > %s 2>&1"
     decompose = ""
-    fixed_skip = skip
-    skip = case_skip
+    fit_from = fit_start(flowing_start, skip)
     if np_ > 1:
         _edit(os.path.join(case, "system", "decomposeParDict"),
               "numberOfSubdomains", str(np_))
@@ -232,24 +235,62 @@ def case_script(case, np_, flowing_start=None, end_time=None, skip=None):
     run = decompose + solve % "log.granularInterFoam"
     if flowing_start is not None:
         # the second run restarts from the written (decomposed) state
-        skip = flowing_start + 4.0
         set_end = "sed -i 's/^endTime .*/endTime %r;/' system/controlDict; "
         run = ("cp constant/flowingStart/* constant; "
                + set_end % flowing_start + decompose
                + solve % "log.granularInterFoam.start"
                + "; cp constant/swept/* constant; "
                + set_end % end_time + solve % "log.granularInterFoam")
-    if fixed_skip is not None:
-        skip = fixed_skip
     return ("set -e; . %s/etc/bashrc; cd %s; "
             "/usr/bin/python3 -m silofoam.silomesh . --mesh > log.silomesh "
             "2>&1; rm -rf 0; cp -r 0.orig 0; "
             "setFields > log.setFields 2>&1; %s; "
             "siloFlowRate . --skip %r > log.siloFlowRate 2>&1"
-            % (ROOT, case, run, skip))
+            % (ROOT, case, run, fit_from))
 
 
 case_skip = 8.0
+#: the runs' default end (--end-time)
+END_TIME = 16.0
+#: a case's fit window may differ from the asked one by less than a step
+WINDOW_TOL = 0.05
+
+
+def fit_start(flowing_start, skip):
+    """Start of the fit window: --skip, else the flowing start + 4, else
+    case_skip (case_script's rule)."""
+    if skip is not None:
+        return skip
+    return case_skip if flowing_start is None else flowing_start + 4.0
+
+
+def fitted_window(case):
+    """[start, end] of a finished case's fit (flowRate.json), or None."""
+    path = os.path.join(case, "flowRate.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)["window"]
+
+
+def extend_script(case, np_, end_time, skip):
+    """Run a finished case on from its latest time to end_time (a restart
+    reproduces a straight run: docs/numerics.md "Restart and parallel")
+    and fit it again from skip."""
+    solve = ("mpirun -np %d granularInterFoam -parallel" % np_ if np_ > 1
+             else "granularInterFoam")
+    return ("set -e; . %s/etc/bashrc; cd %s; "
+            "sed -i 's/^endTime .*/endTime %r;/' system/controlDict; "
+            "%s > log.granularInterFoam.extend 2>&1; "
+            "siloFlowRate . --skip %r > log.siloFlowRate 2>&1"
+            % (ROOT, case, end_time, solve, skip))
+
+
+def extend_case(case, np_, end_time, skip):
+    t0 = time.time()
+    proc = subprocess.run(extend_script(case, np_, end_time, skip),
+                          shell=True, executable="/bin/bash")
+    return proc.returncode, time.time() - t0
 
 
 def run_case(case, np_, flowing_start=None, end_time=None, skip=None):
@@ -318,13 +359,17 @@ def main(argv=None):
     ap.add_argument("--orifice-cells", type=int, default=None,
                     metavar="n", help="the preset's scheme with n cells "
                     "across each orifice (a resolution pair)")
-    ap.add_argument("--end-time", type=float, default=16.0)
+    ap.add_argument("--end-time", type=float, default=END_TIME)
     ap.add_argument("--skip", type=float, default=None, metavar="T",
                     help="fit the flow rate over t >= T (default 8, or "
                     "the flowing start + 4)")
     ap.add_argument("--flowing-start", type=float, default=None,
                     metavar="T", help="run the tutorial's flowing model to "
                     "t = T first, then the swept settings (fit t >= T + 4)")
+    ap.add_argument("--extend", action="store_true",
+                    help="cases finished over an earlier window run on "
+                    "from their latest time to --end-time and are fitted "
+                    "again (without it they are refused)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("-np", dest="np_", type=int, default=1)
     ap.add_argument("--dir", default=None)
@@ -397,14 +442,30 @@ def main(argv=None):
         print("wrote %s (sbatch %s)" % (path, path))
         return 0
 
-    todo = [(v, c) for v, c in cases
-            if not os.path.exists(os.path.join(c, "flowRate.json"))]
-    print("%s: %d cases, %d to run, %d at a time"
-          % (name, len(cases), len(todo), a.jobs))
+    window = (fit_start(a.flowing_start, a.skip), a.end_time)
+    todo, extend = [], []
+    for v, c in cases:
+        got = fitted_window(c)
+        if got is None:
+            todo.append((v, c))
+        elif any(abs(g - w) > WINDOW_TOL for g, w in zip(got, window)):
+            extend.append((v, c, got))
+    if extend and not a.extend:
+        ap.error("%s was fitted over t = %g ... %g, not t = %g ... %g: "
+                 "pass --extend to run it on from its latest time, or "
+                 "delete it" % ((extend[0][1],) + tuple(extend[0][2])
+                                + window))
+    if any(got[1] > a.end_time + WINDOW_TOL for _, _, got in extend):
+        ap.error("--extend: %s already runs past --end-time %g"
+                 % (extend[0][1], a.end_time))
+    print("%s: %d cases, %d to run, %d to extend to t = %g, %d at a time"
+          % (name, len(cases), len(todo), len(extend), a.end_time, a.jobs))
     failed = []
     with cf.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         futs = {pool.submit(run_case, c, a.np_, a.flowing_start,
                             a.end_time, a.skip): (v, c) for v, c in todo}
+        futs.update({pool.submit(extend_case, c, a.np_, a.end_time,
+                                 window[0]): (v, c) for v, c, _ in extend})
         done = 0
         for fut in cf.as_completed(futs):
             v, c = futs[fut]
@@ -413,7 +474,7 @@ def main(argv=None):
             if rc:
                 failed.append(c)
             print("[%d/%d] %s = %g: %s in %.0f s"
-                  % (done, len(todo), key, v, "failed" if rc else "done",
+                  % (done, len(futs), key, v, "failed" if rc else "done",
                      dt), flush=True)
 
     rows = []
