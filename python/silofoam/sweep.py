@@ -265,12 +265,13 @@ def fit_start(flowing_start, skip):
 
 
 def fitted_window(case):
-    """[start, end] of a finished case's fit (flowRate.json), or None."""
+    """[start, end] of a finished case's fit (flowRate.json; nan, nan if
+    it does not say), or None."""
     path = os.path.join(case, "flowRate.json")
     if not os.path.exists(path):
         return None
     with open(path) as f:
-        return json.load(f)["window"]
+        return json.load(f).get("window", [float("nan")] * 2)
 
 
 def extend_script(case, np_, end_time, skip):
@@ -448,7 +449,7 @@ def main(argv=None):
         got = fitted_window(c)
         if got is None:
             todo.append((v, c))
-        elif any(abs(g - w) > WINDOW_TOL for g, w in zip(got, window)):
+        elif not all(abs(g - w) <= WINDOW_TOL for g, w in zip(got, window)):
             extend.append((v, c, got))
     if extend and not a.extend:
         ap.error("%s was fitted over t = %g ... %g, not t = %g ... %g: "
