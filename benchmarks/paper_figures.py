@@ -748,8 +748,9 @@ def main(argv=None):
                 "F/15, docs/units.md). Commands: tutorials/silo/README.md.")
     else:
         head = ("Preset %s (%g cells across an orifice), t = 0 … 16, Q̂ "
-                "fitted over t ≥ 8 (t ≥ 10 for flowing starts; with wall "
-                "friction t = 0 … 40, fitted over t ≥ 32); F in 1/d "
+                "fitted over t ≥ 8 (t ≥ 10 for flowing starts; the "
+                "wall-friction figure, F = 0 included: t = 0 … 40, fitted "
+                "over t ≥ 32); F in 1/d "
                 "(the paper's F/15, docs/units.md)." % (
                     a.preset, orifice_cells(a.preset)))
         if a.pair:
