@@ -86,6 +86,9 @@ FIGURES = {
     "beverloo_additions": (BEV, "Beverloo with the extensions (paper Fig. "
                                 "beverloo_additions)", [
         ("mu(I)", ["beverloo"], SWEEP + " beverloo"),
+        # not run at accurate: with friction the single orifice at the
+        # tutorial's fill (140 d) still rises at t = 80, while fills of 100
+        # and 70 d are steady from t ~ 12 (docs/numerics.md "Session 16")
         ("wall friction F = 1/30", ["beverloo_F0.0333"],
          SWEEP + " beverloo --wall-friction 0.0333333333333"),
         ("dilatancy phi_g = 0.2", ["beverloo_phiG0.2"],
