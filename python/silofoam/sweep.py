@@ -456,9 +456,10 @@ def main(argv=None):
                  "pass --extend to run it on from its latest time, or "
                  "delete it" % ((extend[0][1],) + tuple(extend[0][2])
                                 + window))
-    if any(got[1] > a.end_time + WINDOW_TOL for _, _, got in extend):
+    past = [c for _, c, got in extend if got[1] > a.end_time + WINDOW_TOL]
+    if past:
         ap.error("--extend: %s already runs past --end-time %g"
-                 % (extend[0][1], a.end_time))
+                 % (past[0], a.end_time))
     print("%s: %d cases, %d to run, %d to extend to t = %g, %d at a time"
           % (name, len(cases), len(todo), len(extend), a.end_time, a.jobs))
     failed = []
