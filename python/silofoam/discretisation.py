@@ -90,6 +90,9 @@ def _why_not(case):
             silo.get("separation"), SEPARATION)
     if "orificeCells" in silo:
         return "orificeCells %s instead of the preset's" % silo["orificeCells"]
+    if "nOuterCorrectors" in silo:
+        return ("nOuterCorrectors %s instead of the preset's"
+                % silo["nOuterCorrectors"])
     if (n, silo.get("preset")) not in MEASURED:
         return "no measured preset (preset %s, %s orifices)" % (
             silo.get("preset", "none: cellsAcross"), n)

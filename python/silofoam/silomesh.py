@@ -117,6 +117,9 @@ KEYS = {
               "an explicit "
               "mesh (cellsAcross or the graded entries; a preset sets its "
               "own)",
+    "nOuterCorrectors": "outer iterations per step instead of the preset's "
+                        "or the scheme's (converged and courant schemes; "
+                        "an integer >= 2)",
 }
 GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
                "expansionRatio")
@@ -907,13 +910,14 @@ def read_silo_dict(case):
     for k in KEYS:
         if k not in d and k not in ("separation", "preset", "cellsAcross",
                                     "scheme", "geometry", "hopperHalfAngle",
-                                    "hopperMesh") \
+                                    "hopperMesh", "nOuterCorrectors") \
                 and k not in GRADED_KEYS:
             raise GeometryError("%s: missing entry '%s' (%s)"
                                 % (path, k, KEYS[k]))
     controls = resolution(d, path)
     args = {k: d[k] for k in KEYS if k in d and k not in
-            ("preset", "cellsAcross", "scheme") and k not in GRADED_KEYS}
+            ("preset", "cellsAcross", "scheme", "nOuterCorrectors")
+            and k not in GRADED_KEYS}
     if "graded" in controls:
         args["graded"] = controls["graded"]
     else:
@@ -926,7 +930,26 @@ def read_silo_dict(case):
 def resolution(d, source="siloDict"):
     """The preset, the explicit cellsAcross or the explicit graded entries
     of a siloDict: a dict with cellsAcross or graded, the time-step
-    controls and the preset's name ('custom' for explicit meshes)."""
+    controls and the preset's name ('custom' for explicit meshes), with
+    the siloDict's nOuterCorrectors where it gives one."""
+    controls = _mesh_resolution(d, source)
+    if "nOuterCorrectors" not in d:
+        return controls
+    n = d["nOuterCorrectors"]
+    if controls["scheme"] == "viscousLimit":
+        raise GeometryError("%s: entry 'nOuterCorrectors' with the "
+                            "viscousLimit scheme (preset %s): its steps are "
+                            "one PISO iteration; give it only with the "
+                            "converged or courant schemes"
+                            % (source, controls["preset"]))
+    if isinstance(n, bool) or not isinstance(n, int) or n < 2:
+        raise GeometryError("%s: entry 'nOuterCorrectors' = %r must be an "
+                            "integer >= 2" % (source, n))
+    return dict(controls, nOuterCorrectors=n, preset="%s, nOuterCorrectors "
+                "%d" % (controls["preset"], n))
+
+
+def _mesh_resolution(d, source):
     given = [k for k in ("preset", "cellsAcross") if k in d]
     graded = [k for k in GRADED_KEYS if k in d]
     # a graded preset with its orifice resolution changed (resolution

@@ -16,6 +16,8 @@ tutorials' t = 2, 4, ... are: tests/reliability/test_sweep_extend.py).
 --emit-slurm writes a Slurm job-array script instead of running.
 --orifice-cells n: the --preset's scheme with n cells across each orifice
 (siloDict 'preset P; orificeCells n;'), for a resolution pair.
+--outer-iterations N: N outer iterations per step instead of the preset's
+(siloDict nOuterCorrectors N; folder suffix _outer<N>).
 
 --coulomb-wall MU: the walls patch a coulombWall (Coulomb friction
 mu_w = MU) instead of noSlip, and fvSolution without relaxationFactors
@@ -132,6 +134,16 @@ def make_case(case, tutorial, key, value, args):
                                                args.orifice_cells))
     else:
         _edit(silo, "preset", args.preset)
+    if args.outer_iterations is not None:
+        with open(silo) as f:
+            text = f.read()
+        text, n = re.subn(r"(?m)^(\s*(preset|cellsAcross)\s+[^;]+;.*)$",
+                          r"\1\nnOuterCorrectors %d;"
+                          % args.outer_iterations, text, count=1)
+        if n != 1:
+            raise RuntimeError("%s: no preset or cellsAcross entry" % silo)
+        with open(silo, "w") as f:
+            f.write(text)
     _edit(os.path.join(case, "system", "controlDict"), "endTime",
           repr(args.end_time))
     tp = os.path.join(case, "constant", "transportProperties")
@@ -140,6 +152,9 @@ def make_case(case, tutorial, key, value, args):
     _edit(tp, "dmu", repr(dmu))
     if args.eta_max is not None:
         _edit(tp, "etaMax", repr(args.eta_max))
+    if args.eta_max_cap is not None:
+        _replace_line(tp, "etaMax", r"\g<0>\n        etaMaxCap   %s;"
+                      % args.eta_max_cap)
     if args.nonlocal_A is not None:
         _replace_line(tp, "transportModel(?=\\s+muI;)",
                       "    transportModel  %s;"
@@ -339,6 +354,9 @@ def main(argv=None):
     ap.add_argument("--friction", choices=sorted(FRICTION),
                     default="medium")
     ap.add_argument("--eta-max", type=float, default=None)
+    ap.add_argument("--eta-max-cap", choices=("min", "harmonic"),
+                    default=None, help="muI etaMaxCap: how eta is capped "
+                    "at etaMax (default: the tutorial's, min)")
     ap.add_argument("--nonlocal-A", type=float, default=None, metavar="A",
                     help="nonlocalFluidity with this A (0: muI)")
     ap.add_argument("--xi-max", type=float, default=None,
@@ -360,6 +378,10 @@ def main(argv=None):
     ap.add_argument("--orifice-cells", type=int, default=None,
                     metavar="n", help="the preset's scheme with n cells "
                     "across each orifice (a resolution pair)")
+    ap.add_argument("--outer-iterations", type=int, default=None,
+                    metavar="N", help="N outer iterations per step instead "
+                    "of the preset's (siloDict nOuterCorrectors; courant and "
+                    "converged presets)")
     ap.add_argument("--end-time", type=float, default=END_TIME)
     ap.add_argument("--skip", type=float, default=None, metavar="T",
                     help="fit the flow rate over t >= T (default 8, or "
@@ -391,6 +413,8 @@ def main(argv=None):
             else "dip_" + a.friction)
     if a.wall_friction is not None:
         name += "_F%g" % a.wall_friction
+    if a.eta_max_cap is not None:
+        name += "_cap" + a.eta_max_cap
     if a.phi_g is not None:
         name += "_phiG%g" % a.phi_g
     if a.nonlocal_A is not None:
@@ -410,6 +434,15 @@ def main(argv=None):
         if a.cells is not None:
             ap.error("--orifice-cells with --cells: give one")
         name += "_%s_n%d" % (a.preset, a.orifice_cells)
+    if a.outer_iterations is not None:
+        if a.outer_iterations < 2:
+            ap.error("--outer-iterations %d: must be >= 2 (leave the option "
+                     "out for the preset's)" % a.outer_iterations)
+        if PRESETS[a.preset]["scheme"] == "viscousLimit":
+            ap.error("--outer-iterations with --preset %s: its scheme is "
+                     "viscousLimit (one PISO iteration per step); use a "
+                     "courant or converged preset" % a.preset)
+        name += "_outer%d" % a.outer_iterations
     if a.skip is not None and not 0 <= a.skip < a.end_time:
         ap.error("--skip %g: must lie in [0, end time = %g)"
                  % (a.skip, a.end_time))

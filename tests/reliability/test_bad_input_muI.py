@@ -16,6 +16,8 @@ CASES = [
      ["'A'", "-0.5", "[0, 1e+15]"]),
     ("nonlocalFluidity", dict(MEDIUM, A=0.5, ximax=10),
      ["Unknown entry 'ximax'"]),
+    ("muI", dict(MEDIUM, etaMaxCap="harmonc"),
+     ["etaMaxCap", "harmonc", "min", "harmonic"]),
 ]
 
 

@@ -25,6 +25,7 @@ EXPECT = {
     "cost_muI.py": "ratio granularInterFoam/interFoam:",
     "full_drain.sh": "full drain: PASS",
     "hele_shaw_schemes.sh": "smoke_hele_shaw_schemes (courant N = 32",
+    "hopper_convergence.py": "| flat (blockMesh, expansion 1.3) | ",
     "paper_figures.py": "| mu(I), medium friction | ",
     "parallel_speedup.sh": "speed-up",
     "silo_case.sh": "mass balance: max relative error",
@@ -45,7 +46,7 @@ def smoke(script):
     if script.endswith(".py"):
         cmd = [sys.executable, path]
         if script in ("accuracy_study.py", "accuracy_per_second.py",
-                      "converged_steps.py"):
+                      "converged_steps.py", "hopper_convergence.py"):
             # run, then table
             out = ""
             for mode in ("run", "table"):

@@ -109,3 +109,26 @@ def test_cap_is_continuous():
     mu = c["mu_s"] + c["dmu"] / (c["I0"] / I + 1)
     assert mu * p / gamma < c["etaMax"]
     assert reference_eta(gamma, p) == pytest.approx(mu * p / gamma)
+
+
+def test_harmonic_cap_matches_formula(case_dir):
+    """etaMaxCap harmonic: 1/eta = gammaDot/(mu p) + 1/etaMax, smooth in
+    gammaDot (docs/numerics.md "Session 17"); at the yield rate
+    mu p/etaMax it is half the cap, where min gives the cap itself."""
+    make_rheometer_case(case_dir, coeffs=dict(MEDIUM, etaMaxCap="harmonic"))
+    _, out = run("granularRheometer", case_dir, log="log.rheometer")
+    rows = parse_rheometer(out)
+    assert len(rows) == len(POINTS)
+    below_min = 0
+    for (gamma, p), (_, _, nu, eta, _) in zip(POINTS, rows):
+        if p <= 0:
+            assert eta == 0.0
+            continue
+        c = MEDIUM
+        I = gamma * c["d"] / math.sqrt(p / RHO)
+        mu = c["mu_s"] + c["dmu"] * I / (c["I0"] + I)
+        ref = mu * p / (gamma + mu * p / c["etaMax"])
+        assert abs(eta - ref) <= 1e-10 * ref, (gamma, p, eta, ref)
+        assert eta <= reference_eta(gamma, p) * (1 + 1e-12)
+        below_min += eta < 0.99 * reference_eta(gamma, p)
+    assert below_min >= 2       # the two caps differ where it matters

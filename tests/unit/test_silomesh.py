@@ -241,6 +241,46 @@ def test_orifice_cells_override_keeps_the_preset_scheme(case_dir):
         case_dir, "system", "presetSolution")).read()
 
 
+@pytest.mark.parametrize("lines,text", [
+    ("preset standard;\nnOuterCorrectors 8;\n",
+     "entry 'nOuterCorrectors' with the viscousLimit scheme (preset "
+     "standard)"),
+    ("preset accurate;\nnOuterCorrectors 1;\n",
+     "entry 'nOuterCorrectors' = 1 must be an integer >= 2"),
+    ("preset accurate;\nnOuterCorrectors 8.5;\n",
+     "entry 'nOuterCorrectors' = 8.5 must be an integer >= 2"),
+])
+def test_bad_outer_iteration_override_is_refused(case_dir, lines, text):
+    test_graded_dict_combinations_are_refused(case_dir, lines, text)
+
+
+@pytest.mark.parametrize("lines,n_outer,name", [
+    ("preset accurate;\nnOuterCorrectors 16;\n", 16,
+     "preset accurate, nOuterCorrectors 16"),
+    ("preset fast;\norificeCells 24;\nnOuterCorrectors 8;\n", 8,
+     "preset fast, orificeCells 24, nOuterCorrectors 8"),
+    ("orificeCells 16;\nbulkCellSize 3.125;\nrefinementMargin 9.375;\n"
+     "expansionRatio 1.15;\nscheme courant;\nnOuterCorrectors 12;\n", 12,
+     "preset custom, nOuterCorrectors 12"),
+])
+def test_outer_iteration_override(case_dir, lines, n_outer, name):
+    """'nOuterCorrectors N' beside a preset or an explicit courant mesh:
+    the same scheme, mesh and steps with N outer iterations (the hopper's
+    count study, docs/numerics.md "Session 17")."""
+    import os
+    from silofoam import foamdict, silomesh
+    tutorial_with(case_dir, "twoOrifice", lines)
+    silomesh.write_case_dicts(case_dir)
+    pimple = foamdict.read(os.path.join(case_dir, "system",
+                                        "fvSolution"))["PIMPLE"]
+    assert pimple["nOuterCorrectors"] == n_outer
+    assert pimple["nCorrectors"] == 1 and pimple["consistent"] == "yes"
+    assert name in open(os.path.join(case_dir, "system",
+                                     "presetSolution")).read()
+    ctrl = foamdict.read(os.path.join(case_dir, "system", "presetControls"))
+    assert ctrl["maxCo"] == 0.5 and ctrl["maxDeltaT"] == 0.025
+
+
 @pytest.mark.parametrize("lines,scheme,n_outer", [
     ("preset converged8;\n", "converged", 4),
     ("preset fast;\n", "courant", 4),

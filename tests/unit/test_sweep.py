@@ -84,6 +84,45 @@ def test_orifice_cells_sets_up_a_resolution_pair(tmp_path):
                     "--emit-slurm", "--dir", str(tmp_path / "bad")])
 
 
+def test_outer_iterations_set_up_cases(tmp_path):
+    """--outer-iterations N: siloDict nOuterCorrectors N beside the
+    preset, in the fvSolution silomesh writes, and a folder of its own
+    name; refused below 2 and with a viscous-limit preset."""
+    top = str(tmp_path / "hop")
+    assert sweep.main(["hopper", "--values", "30", "--preset", "accurate",
+                       "--orifice-cells", "24", "--outer-iterations", "16",
+                       "--emit-slurm", "--dir", top]) == 0
+    case = os.path.join(top, "hopperHalfAngle_30")
+    silo = read(os.path.join(case, "system", "siloDict"))
+    assert silo["nOuterCorrectors"] == 16 and silo["orificeCells"] == 24
+    pimple = read(os.path.join(case, "system", "fvSolution"))["PIMPLE"]
+    assert pimple["nOuterCorrectors"] == 16
+    assert "--job-name=hopper_accurate_n24_outer16" in open(
+        os.path.join(top, "slurm.sh")).read()
+    for bad in (["--preset", "accurate", "--outer-iterations", "1"],
+                ["--preset", "standard", "--outer-iterations", "8"]):
+        with pytest.raises(SystemExit):
+            sweep.main(["hopper", "--values", "30", "--emit-slurm",
+                        "--dir", str(tmp_path / "bad")] + bad)
+
+
+def test_eta_max_cap_option(tmp_path):
+    """--eta-max-cap harmonic: muICoeffs etaMaxCap harmonic beside etaMax,
+    in a folder suffixed _capharmonic."""
+    top = str(tmp_path / "hop")
+    assert sweep.main(["hopper", "--values", "30", "--preset", "fast",
+                       "--eta-max-cap", "harmonic", "--emit-slurm",
+                       "--dir", top]) == 0
+    tp = read(os.path.join(top, "hopperHalfAngle_30", "constant",
+                           "transportProperties"))
+    assert tp["grains"]["muICoeffs"]["etaMaxCap"] == "harmonic"
+    assert "--job-name=hopper_capharmonic" in open(
+        os.path.join(top, "slurm.sh")).read()
+    with pytest.raises(SystemExit):
+        sweep.main(["hopper", "--eta-max-cap", "smooth", "--emit-slurm",
+                    "--dir", str(tmp_path / "bad")])
+
+
 def test_extension_flags_set_up_cases(tmp_path):
     top = str(tmp_path / "dip")
     assert sweep.main(["dip", "--values", "18.75", "--dir", top,

@@ -9,7 +9,7 @@
 
 const Foam::wordList Foam::muIRheology::keywords
 ({
-    "mu_s", "dmu", "I0", "d", "etaMax"
+    "mu_s", "dmu", "I0", "d", "etaMax", "etaMaxCap"
 });
 
 
@@ -80,7 +80,8 @@ Foam::tmp<Foam::volScalarField> pointwise
 
 Foam::muIRheology::muIRheology(const dictionary& coeffs, scalar rho)
 :
-    muS_(0), dMu_(0), I0_(1), d_(1), rho_(1), etaMax_(1)
+    muS_(0), dMu_(0), I0_(1), d_(1), rho_(1), etaMax_(1),
+    harmonicCap_(false)
 {
     read(coeffs, rho);
 }
@@ -97,6 +98,11 @@ void Foam::muIRheology::read(const dictionary& coeffs, scalar rho)
     I0_ = readScalar(coeffs, "I0", range::gt(0));
     d_ = readScalar(coeffs, "d", range::gt(0));
     etaMax_ = readScalar(coeffs, "etaMax", range::gt(0));
+    harmonicCap_ =
+    (
+        readOptionalWord(coeffs, "etaMaxCap", {"min", "harmonic"}, "min")
+     == "harmonic"
+    );
 
     if (!granularEntryChecks::range::gt(0).contains(rho))
     {

@@ -15,7 +15,16 @@ Description
         I        = |gammaDot| d / sqrt(p+/rho)                      (paper 2)
         mu(I)    = mu_s + dmu/(I0/I + 1)  =  mu_s + dmu I/(I0 + I)  (paper 5)
         eta      = mu(I) p+/|gammaDot|                              (paper 6)
-        eta*     = min(eta, etaMax)
+        eta*     = min(eta, etaMax)            (etaMaxCap min, default)
+        1/eta*   = 1/eta + 1/etaMax            (etaMaxCap harmonic)
+
+    The harmonic cap is smooth in |gammaDot|: its outer iterations give a
+    flow rate that no longer depends on their count on the conical
+    hopper, where the kink of min makes it jump by up to 60 %
+    (docs/numerics.md "Session 17").  It lowers the stress below the
+    yield rate mu p+/etaMax by up to half, and above it by the factor
+    1/(1 + mu p+/(etaMax |gammaDot|)); both caps tend to the same limit
+    as etaMax grows.
 
     Limits (no NaN, no division by zero):
     - p <= 0: no confinement, no frictional strength: eta* = 0 and
@@ -25,7 +34,7 @@ Description
 
     eta* is evaluated as  mu p+ / max(|gammaDot|, mu p+/etaMax + VSMALL),
     which equals min(mu p+/|gammaDot|, etaMax) to round-off and is finite
-    everywhere.
+    everywhere (harmonic: mu p+ / (|gammaDot| + mu p+/etaMax + VSMALL)).
 
     Units: every coefficient is in the case's own consistent units.  In
     siloFoam's non-dimensional tutorials d = g = rho = 1, so etaMax is in
@@ -40,6 +49,7 @@ Usage
         I0      0.6;      // inertial number scale     (0, 1e+15]
         d       1;        // grain diameter            (0, 1e+15]
         etaMax  1800;     // viscosity cap             (0, 1e+15]
+        etaMaxCap min;    // optional: min (default) or harmonic
     \endverbatim
     The grain density rho is the phase's own 'rho' entry.
 
@@ -85,6 +95,9 @@ class muIRheology
         //- Viscosity cap (dynamic viscosity)
         scalar etaMax_;
 
+        //- The cap is harmonic (1/eta* = 1/eta + 1/etaMax), not min
+        bool harmonicCap_;
+
 
 public:
 
@@ -111,6 +124,7 @@ public:
             scalar d() const { return d_; }
             scalar rho() const { return rho_; }
             scalar etaMax() const { return etaMax_; }
+            bool harmonicCap() const { return harmonicCap_; }
 
 
         // Point kernels (inline; used for every cell and face)
@@ -201,6 +215,10 @@ inline scalar muIRheology::mu(scalar I) const
 inline scalar muIRheology::eta(scalar gammaDot, scalar p) const
 {
     const scalar muPplus = mu(I(gammaDot, p))*max(p, scalar(0));
+    if (harmonicCap_)
+    {
+        return muPplus/(gammaDot + muPplus/etaMax_ + VSMALL);
+    }
     return muPplus/max(gammaDot, muPplus/etaMax_ + VSMALL);
 }
 

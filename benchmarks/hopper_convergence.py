@@ -1,0 +1,369 @@
+#!/usr/bin/python3
+"""The conical hopper's half-angle sweep, converged in its outer
+iterations and in its cells (issue M).
+
+    benchmarks/hopper_convergence.py run   [--only LEVEL,...] [--jobs 2]
+    benchmarks/hopper_convergence.py table
+
+LEVELS: the half-angle sweep (15, 30, 45, 60 degrees; D_s = 60 d,
+H = 200 d, fill 180 d, D = 9.375 d, medium friction, noSlip walls, t = 0
+... 16 from rest, Q_hat over t >= 8) at the accurate preset's scheme
+(courant, 8 outer iterations per step) with n = 16 ... 48 cells across the
+orifice, plus two checks of the outer loop: 16 iterations at the finest
+level, and the 4 iterations of the fast / courant32 / courant48 presets
+at n = 40, which put the hopper on another steady state (docs/numerics.md
+"Session 17").  FLAT: the flat-bottomed cylinder of the same size (a
+blockMesh wedge, the graded entries with expansion ratio 1.3, as the
+presets' margins do not fit D_s = 60 d), which a 60-degree hopper should
+approach.
+
+run: every missing case, under run/sweeps/hopper_convergence/<level>, by
+silofoam.sweep (hoppers) or built here (flat), --jobs at a time; each
+finished case's numbers (Q_hat, window halves, mass balance, solver wall
+time, outer iterations per step and the mean last-iteration residuals of
+its last 300 steps) are merged into benchmarks/results/
+hopper_convergence.json, which is committed: `table` needs no cases.
+table: docs/hopper-table.md from that file, with a Richardson fit
+(Q = Q0 - c dx^p, least squares; order 1 where the free order is not
+determined) over the 8-iteration levels n >= 24.
+
+--smoke: the 30-degree hopper at n = 8, 12, 16 and the flat cylinder at
+n = 8, to t = 1 (fit t >= 0.5), in benchmarks/_work/
+smoke_hopper_convergence with its own results file and table: checks
+that the study still runs, in seconds.
+
+Wall times are measured with two runs sharing the 2 cores.
+"""
+
+import argparse
+import concurrent.futures as cf
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "python"))
+sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
+from accuracy_study import first_order, richardson, well_posed  # noqa: E402
+from silofoam import sweep  # noqa: E402
+
+WORK = os.path.join(ROOT, "run", "sweeps", "hopper_convergence")
+RESULTS = os.path.join(ROOT, "benchmarks", "results",
+                       "hopper_convergence.json")
+TABLE = os.path.join(ROOT, "docs", "hopper-table.md")
+ANGLES = (15, 30, 45, 60)
+ORIFICE = 9.375
+#: the 8-iteration grid series (the accurate preset's scheme)
+GRID = (16, 24, 32, 40, 48)
+#: the muI etaMaxCap of each series: min (the default) and harmonic
+CAPS = ("min", "harmonic")
+#: name: (cells across the orifice, outer iterations, etaMaxCap, what it
+#: checks)
+LEVELS = {}
+
+
+def _levels():
+    LEVELS.clear()
+    for cap in CAPS:
+        prefix = "" if cap == "min" else cap + "_"
+        LEVELS.update((prefix + "n%d" % n, (n, 8, cap, "grid series"))
+                      for n in GRID)
+    LEVELS["n48_outer16"] = (48, 16, "min", "outer iterations: 16")
+    LEVELS["n40_outer4"] = (40, 4, "min", "outer iterations: 4 (the fast, "
+                            "courant32 and courant48 presets' count)")
+    LEVELS["harmonic_n40_outer16"] = (40, 16, "harmonic",
+                                      "outer iterations: 16")
+
+
+def grid_name(cap, n):
+    return ("" if cap == "min" else cap + "_") + "n%d" % n
+#: the flat cylinder's levels (8 outer iterations) of each cap
+FLAT = (24, 32, 40)
+#: the Richardson fit's levels
+FIT_FROM = 24
+#: the runs' end and the start of the fit window
+END_TIME, SKIP = 16.0, 8.0
+
+
+def level_dir(name):
+    return os.path.join(WORK, name)
+
+
+def flat_case(cap, n):
+    return os.path.join(WORK, "flat", grid_name(cap, n))
+
+
+def sweep_argv(name):
+    n, outer, cap, _ = LEVELS[name]
+    argv = ["hopper", "--preset", "accurate", "--end-time", repr(END_TIME),
+            "--skip", repr(SKIP), "--dir", level_dir(name), "--values",
+            ",".join(str(a) for a in ANGLES)]
+    if n != 40:
+        argv += ["--orifice-cells", str(n)]
+    if outer != 8:
+        argv += ["--outer-iterations", str(outer)]
+    if cap != "min":
+        argv += ["--eta-max-cap", cap]
+    return argv
+
+
+def make_flat(case, n, cap="min"):
+    """The cylinder tutorial as a D_s = 60 d flat-bottomed hopper."""
+    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "cylinder"),
+                    case)
+    path = os.path.join(case, "system", "siloDict")
+    text = open(path).read()
+    for key, value in (("siloWidth", "60"), ("siloHeight", "200"),
+                       ("fillHeight", "180"),
+                       ("orificeWidth", repr(ORIFICE))):
+        text, k = re.subn(r"(?m)^(%s\s+)[^;]+;" % key, r"\g<1>%s;" % value,
+                          text)
+        assert k == 1, key
+    text, k = re.subn(r"(?m)^preset\s+[^;]+;.*$",
+                      "orificeCells %d;\nbulkCellSize 3.125;\n"
+                      "refinementMargin 9.375;\nexpansionRatio 1.3;\n"
+                      "scheme courant;\nnOuterCorrectors 8;" % n, text)
+    assert k == 1
+    with open(path, "w") as f:
+        f.write(text)
+    if cap != "min":
+        sweep._replace_line(os.path.join(case, "constant",
+                                         "transportProperties"), "etaMax",
+                            r"\g<0>\n        etaMaxCap   %s;" % cap)
+
+
+def run_flat(cap_n):
+    cap, n = cap_n
+    case = flat_case(cap, n)
+    if os.path.exists(os.path.join(case, "flowRate.json")):
+        return case, 0.0
+    shutil.rmtree(case, ignore_errors=True)
+    make_flat(case, n, cap)
+    t0 = time.time()
+    sweep._edit(os.path.join(case, "system", "controlDict"), "endTime",
+                repr(END_TIME))
+    subprocess.run(["bash", "-c", sweep.case_script(case, 1, None, END_TIME,
+                                                    SKIP)], check=True)
+    return case, time.time() - t0
+
+
+def measure(case):
+    """The numbers of one finished case."""
+    fr = json.load(open(os.path.join(case, "flowRate.json")))
+    log = open(os.path.join(case, "log.granularInterFoam")).read()
+    clock = re.findall(r"ClockTime = (\S+) s", log)
+    outer = re.findall(r"^Outer iterations: (\d+) of \d+, residuals U (\S+),"
+                       r" p_rgh (\S+), eta change (\S+)", log, re.M)
+    last = np.array([[float(x) for x in o] for o in outer[-300:]])
+    return {"Q_hat": fr["Q_hat"],
+            "halves": [fr["Q_hat_first_half"], fr["Q_hat_second_half"]],
+            "steady": fr["steady"],
+            "mass_balance": fr["mass_balance_rel_error"],
+            "wall_s": float(clock[-1]) if clock else None,
+            "steps": len(outer),
+            "outer_per_step": float(last[:, 0].mean()),
+            "residual_U": float(last[:, 1].mean()),
+            "residual_p_rgh": float(last[:, 2].mean()),
+            "eta_change": float(last[:, 3].mean())}
+
+
+def collect(results):
+    for name in LEVELS:
+        for angle in ANGLES:
+            case = os.path.join(level_dir(name), "hopperHalfAngle_%g" % angle)
+            if os.path.exists(os.path.join(case, "flowRate.json")):
+                results.setdefault(name, {})[str(angle)] = measure(case)
+    for cap in CAPS:
+        for n in FLAT:
+            case = flat_case(cap, n)
+            if os.path.exists(os.path.join(case, "flowRate.json")):
+                results.setdefault("flat", {})[grid_name(cap, n)] = \
+                    measure(case)
+    return results
+
+
+def load():
+    if os.path.exists(RESULTS):
+        return json.load(open(RESULTS))
+    return {}
+
+
+def save(results):
+    os.makedirs(os.path.dirname(RESULTS), exist_ok=True)
+    with open(RESULTS, "w") as f:
+        json.dump(results, f, indent=1, sort_keys=True)
+
+
+def run(args):
+    names = args.only.split(",") if args.only else \
+        list(LEVELS) + ["flat_" + cap for cap in CAPS]
+    unknown = [m for m in names if m not in LEVELS
+               and m not in ["flat_" + cap for cap in CAPS]]
+    if unknown:
+        print("hopper_convergence: unknown level %s; allowed: %s, %s"
+              % (unknown[0], ", ".join(LEVELS),
+                 ", ".join("flat_" + cap for cap in CAPS)), file=sys.stderr)
+        return 2
+    t0 = time.time()
+    for name in names:
+        if name.startswith("flat_"):
+            cap = name[len("flat_"):]
+            with cf.ThreadPoolExecutor(args.jobs) as ex:
+                for case, wall in ex.map(run_flat, [(cap, n) for n in FLAT]):
+                    print("flat %s: %.0f s" % (case, wall), flush=True)
+        elif sweep.main(sweep_argv(name) + ["--jobs", str(args.jobs)]):
+            return 1
+        save(collect(load()))
+    print("hopper_convergence: %.0f s in all" % (time.time() - t0))
+    return table(args)
+
+
+def fit(levels):
+    """Richardson over levels [(n, Q)]: (Q0, dQ0, p, dp, fixed order)."""
+    dx = np.array([ORIFICE / n for n, _ in levels])
+    q = np.array([v for _, v in levels])
+    free = richardson(dx, q)
+    if len(levels) > 3 and not well_posed(free):
+        return first_order(dx, q) + (True,)
+    return tuple(free) + (False,)
+
+
+CAP_TITLE = {"min": "etaMaxCap min (the default: eta = min(mu p/|γ̇|, "
+                     "η_max))",
+             "harmonic": "etaMaxCap harmonic (1/η = |γ̇|/(μ p) + "
+                          "1/η_max)"}
+
+
+def grid_lines(results, cap):
+    """The grid-series table of one cap: Q_hat per angle and level, the
+    Richardson limit and the flat cylinder."""
+    grid = [n for n in GRID if grid_name(cap, n) in results]
+    if not grid:
+        return []
+    lines = ["## Q̂ against the cells across the orifice: %s, 8 outer "
+             "iterations" % CAP_TITLE[cap], "",
+             "| θ | " + " | ".join("n = %d" % n for n in grid)
+             + " | Q₀ (Richardson, n ≥ %d) | order p | finest from Q₀ |"
+             % FIT_FROM, "|---" * (len(grid) + 4) + "|"]
+    for angle in ANGLES:
+        row = [results[grid_name(cap, n)].get(str(angle)) for n in grid]
+        cells = ["%.2f%s" % (r["Q_hat"], "" if r["steady"] else " †")
+                 if r else "" for r in row]
+        levels = [(n, r["Q_hat"]) for n, r in zip(grid, row)
+                  if r and n >= FIT_FROM]
+        extra = ["", "", ""]
+        if len(levels) >= 3:
+            Q0, dQ0, p, dp, fixed = fit(levels)
+            extra = ["%.1f ± %.1f" % (Q0, dQ0),
+                     "1 (fixed: free order not determined)" if fixed
+                     else "%.2f ± %.2f" % (p, dp),
+                     "%+.1f %%" % (100 * (levels[-1][1] - Q0) / Q0)]
+        lines.append("| %d° | " % angle + " | ".join(cells + extra) + " |")
+    flat = results.get("flat", {})
+    cells = [flat.get(grid_name(cap, n)) for n in grid]
+    if any(cells):
+        lines.append("| flat (blockMesh, expansion 1.3) | " + " | ".join(
+            "%.2f" % r["Q_hat"] if r else "" for r in cells) + " | | | |")
+    return lines + [""]
+
+
+def table(args=None):
+    results = load()
+    if not results:
+        print("hopper_convergence: no results in %s; run first" % RESULTS,
+              file=sys.stderr)
+        return 1
+    lines = ["<!-- generated by benchmarks/hopper_convergence.py table from "
+             "benchmarks/results/hopper_convergence.json -->", "",
+             "# Conical hopper: the half-angle sweep against cells, outer "
+             "iterations and the η_max cap", "",
+             "D_s = 60 d, H = 200 d, fill 180 d, D = 9.375 d, medium "
+             "friction, noSlip walls, from rest, Q̂ over t = 8 … 16 (the "
+             "whole hopper, docs/units.md); the accurate preset's scheme "
+             "(courant) with n cells across the orifice. "
+             "`benchmarks/hopper_convergence.py run` makes every number; "
+             "docs/numerics.md \"Session 17\" reads them.", ""]
+    for cap in CAPS:
+        lines += grid_lines(results, cap)
+    lines += ["† not steady: the window's halves differ by more than 2 %.",
+              "", "## The outer loop", "",
+              "| θ | cap | n | outer iterations | Q̂ | against 8 at the "
+              "same n and cap | mean last U residual | mean η change | "
+              "wall s |", "|---|---|---|---|---|---|---|---|---|"]
+    for name, (n, outer, cap, _) in LEVELS.items():
+        if outer == 8 or name not in results:
+            continue
+        for angle in ANGLES:
+            r = results[name].get(str(angle))
+            ref = results.get(grid_name(cap, n), {}).get(str(angle))
+            if not r:
+                continue
+            diff = "%+.1f %%" % (100 * (r["Q_hat"] - ref["Q_hat"])
+                                 / ref["Q_hat"]) if ref else ""
+            lines.append("| %d° | %s | %d | %d | %.2f%s | %s | %.4f | %.3f "
+                         "| %.0f |" % (angle, cap, n, outer, r["Q_hat"],
+                                       "" if r["steady"] else " †", diff,
+                                       r["residual_U"], r["eta_change"],
+                                       r["wall_s"]))
+    lines += ["", "## Cost (solver wall time, s, two runs on 2 cores)", "",
+              "| θ | cap | " + " | ".join("n = %d" % n for n in GRID) + " |",
+              "|---" * (len(GRID) + 2) + "|"]
+    for cap in CAPS:
+        for angle in ANGLES:
+            row = [results.get(grid_name(cap, n), {}).get(str(angle))
+                   for n in GRID]
+            if any(row):
+                lines.append("| %d° | %s | " % (angle, cap) + " | ".join(
+                    "%.0f" % r["wall_s"] if r else "" for r in row) + " |")
+    balance = [r["mass_balance"] for level in results.values()
+               for r in level.values() if r.get("mass_balance") is not None]
+    if balance:
+        lines += ["", "Largest grain mass balance error of all cases: "
+                  "%.1e." % max(balance)]
+    text = "\n".join(lines) + "\n"
+    with open(TABLE, "w") as f:
+        f.write(text)
+    print(text)
+    return 0
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="hopper_convergence.py")
+    ap.add_argument("mode", choices=("run", "table"))
+    ap.add_argument("--only", default=None,
+                    help="comma-separated levels (%s, flat_min, "
+                    "flat_harmonic)" % ", ".join(LEVELS))
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--smoke", action="store_true",
+                    help="tiny study in benchmarks/_work (see above)")
+    a = ap.parse_args(argv)
+    if a.smoke:
+        smoke()
+    return run(a) if a.mode == "run" else table(a)
+
+
+_levels()
+
+
+def smoke():
+    """Point the study at a tiny one of its own (--smoke)."""
+    global WORK, RESULTS, TABLE, ANGLES, GRID, FLAT, FIT_FROM, END_TIME, SKIP
+    WORK = os.path.join(ROOT, "benchmarks", "_work",
+                        "smoke_hopper_convergence")
+    RESULTS = os.path.join(WORK, "results.json")
+    TABLE = os.path.join(WORK, "hopper-table.md")
+    os.makedirs(WORK, exist_ok=True)
+    ANGLES, GRID, FLAT, FIT_FROM = (30,), (8, 12, 16), (8,), 8
+    END_TIME, SKIP = 1.0, 0.5
+    LEVELS.clear()
+    LEVELS.update(("n%d" % n, (n, 8, "min", "grid series")) for n in GRID)
+
+
+if __name__ == "__main__":
+    sys.exit(main() or 0)

@@ -1,0 +1,108 @@
+"""benchmarks/hopper_convergence.py: its Richardson fit, its table from a
+results file, its sweep commands and its flat-bottomed reference case
+(nothing is run)."""
+
+import json
+import os
+
+import pytest
+
+from conftest import benchmark_module
+
+hc = benchmark_module("hopper_convergence")
+
+
+def test_fit_recovers_a_power_law():
+    # Q = Q0 - c dx^p exactly at n = 24, 32, 40, 48
+    q0, c, p = 180.0, 30.0, 1.3
+    levels = [(n, q0 - c * (hc.ORIFICE / n) ** p) for n in (24, 32, 40, 48)]
+    Q0, dQ0, order, _, fixed = hc.fit(levels)
+    assert not fixed
+    assert Q0 == pytest.approx(q0, rel=1e-6)
+    assert order == pytest.approx(p, rel=1e-4)
+
+
+def test_fit_falls_back_to_first_order():
+    # not monotone: the free order is not determined, order 1 is used
+    levels = [(24, 160.0), (32, 190.0), (40, 175.0), (48, 200.0)]
+    Q0, _, order, _, fixed = hc.fit(levels)
+    assert fixed and order == 1.0
+    dx = [hc.ORIFICE / n for n, _ in levels]
+    slope, icept = __import__("numpy").polyfit(dx, [q for _, q in levels], 1)
+    assert Q0 == pytest.approx(icept, rel=1e-9)
+
+
+def _case(q, steady=True, wall=100.0):
+    return {"Q_hat": q, "halves": [q, q], "steady": steady,
+            "mass_balance": 1e-13, "wall_s": wall, "steps": 652,
+            "outer_per_step": 8.0, "residual_U": 0.01,
+            "residual_p_rgh": 1e-5, "eta_change": 0.2}
+
+
+def test_table_from_results(tmp_path, monkeypatch):
+    q0, c = 200.0, 50.0
+    results = {}
+    for n in hc.GRID:
+        results["n%d" % n] = {str(a): _case(q0 - a - c * hc.ORIFICE / n)
+                              for a in hc.ANGLES}
+    results["n40"]["60"]["steady"] = False
+    results["n40_outer4"] = {"30": _case(0.75 * results["n40"]["30"]
+                                         ["Q_hat"])}
+    results["flat"] = {"n24": _case(190.0)}
+    path = tmp_path / "r.json"
+    path.write_text(json.dumps(results))
+    monkeypatch.setattr(hc, "RESULTS", str(path))
+    monkeypatch.setattr(hc, "TABLE", str(tmp_path / "t.md"))
+    assert hc.table() == 0
+    text = (tmp_path / "t.md").read_text()
+    # first order exactly: Q0 = 200 - angle, n = 48 is c dx/Q0 below it
+    row = [l for l in text.splitlines() if l.startswith("| 30° | ")][0]
+    assert "| 170.0 ± 0.0 |" in row
+    assert "%+.1f %%" % (-100 * c * hc.ORIFICE / 48 / 170.0) in row
+    assert " †" in [l for l in text.splitlines()
+                    if l.startswith("| 60° | ")][0]
+    assert "| 30° | min | 40 | 4 | " in text and "| -25.0 % |" in text
+    # the flat row sits in the n = 24 column
+    assert "| flat (blockMesh, expansion 1.3) |  | 190.00 |" in text
+
+
+def test_table_without_results(tmp_path, monkeypatch):
+    monkeypatch.setattr(hc, "RESULTS", str(tmp_path / "none.json"))
+    assert hc.table() == 1
+
+
+def test_sweep_commands_name_the_scheme():
+    assert hc.sweep_argv("n40")[:3] == ["hopper", "--preset", "accurate"]
+    assert "--orifice-cells" not in hc.sweep_argv("n40")
+    argv = hc.sweep_argv("n48_outer16")
+    assert argv[argv.index("--orifice-cells") + 1] == "48"
+    assert argv[argv.index("--outer-iterations") + 1] == "16"
+    assert "--eta-max-cap" not in argv
+    argv = hc.sweep_argv("harmonic_n40_outer16")
+    assert argv[argv.index("--eta-max-cap") + 1] == "harmonic"
+
+
+def test_flat_reference_case(tmp_path):
+    """The flat cylinder has the hoppers' size and outer iterations."""
+    from silofoam import foamdict, silomesh
+    case = str(tmp_path / "flat")
+    hc.make_flat(case, 24)
+    g = silomesh.read_silo_dict(case)
+    assert g.hopper is None and g.controls["scheme"] == "courant"
+    assert g.controls["graded"]["expansionRatio"] == 1.3
+    silomesh.write_case_dicts(case)
+    silo = foamdict.read(os.path.join(case, "system", "siloDict"))
+    assert (silo["siloWidth"], silo["siloHeight"], silo["fillHeight"],
+            silo["orificeWidth"]) == (60, 200, 180, 9.375)
+    pimple = foamdict.read(os.path.join(case, "system",
+                                        "fvSolution"))["PIMPLE"]
+    assert pimple["nOuterCorrectors"] == 8
+
+
+def test_flat_reference_case_with_the_harmonic_cap(tmp_path):
+    from silofoam import foamdict
+    case = str(tmp_path / "flat")
+    hc.make_flat(case, 24, "harmonic")
+    tp = foamdict.read(os.path.join(case, "constant", "transportProperties"))
+    assert tp["grains"]["muICoeffs"]["etaMaxCap"] == "harmonic"
+    assert tp["grains"]["muICoeffs"]["etaMax"] == 1800
