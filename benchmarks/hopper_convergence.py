@@ -108,9 +108,7 @@ def sweep_argv(name):
         argv += ["--orifice-cells", str(n)]
     if outer != 8:
         argv += ["--outer-iterations", str(outer)]
-    if cap != "min":
-        argv += ["--eta-max-cap", cap]
-    return argv
+    return argv + ["--eta-max-cap", cap]
 
 
 def make_flat(case, n, cap="min"):
@@ -132,10 +130,8 @@ def make_flat(case, n, cap="min"):
     assert k == 1
     with open(path, "w") as f:
         f.write(text)
-    if cap != "min":
-        sweep._replace_line(os.path.join(case, "constant",
-                                         "transportProperties"), "etaMax",
-                            r"\g<0>\n        etaMaxCap   %s;" % cap)
+    sweep.set_eta_max_cap(os.path.join(case, "constant",
+                                       "transportProperties"), cap)
 
 
 def run_flat(cap_n):

@@ -1127,6 +1127,46 @@ def run_mesh_commands(case, geo):
     return 0
 
 
+#: the outer iterations per step a conical hopper needs
+HOPPER_OUTER_ITERATIONS = 8
+
+
+def hopper_warnings(case, geo):
+    """What a conical hopper case should be told (docs/numerics.md "The
+    conical hopper", session 17): its eta cap and outer iterations where
+    they make the flow rate depend on the count, and the slow grid
+    convergence."""
+    lines = []
+    caps = set()
+    try:
+        tp = read(os.path.join(case, "constant", "transportProperties"))
+        grains = tp[tp["phases"][0]]
+        coeffs = grains.get(grains["transportModel"] + "Coeffs", grains)
+        caps.add(coeffs.get("etaMaxCap", "min"))
+    except (OSError, FoamDictError, KeyError, IndexError, TypeError):
+        pass
+    if "min" in caps:
+        lines.append("etaMaxCap min on a conical hopper: its flow rate "
+                     "then depends on the outer iterations' count (30 "
+                     "degrees, 16 cells across the orifice: Q_hat 94.7, "
+                     "150.1 and 95.2 with 4, 8 and 16); set 'etaMaxCap "
+                     "harmonic;' in the grains' coefficients, whose 8 and "
+                     "16 iterations agree (docs/numerics.md \"Session 17\")")
+    outer = dict(solution_entries(geo.controls)).get("nOuterCorrectors", 1)
+    if outer < HOPPER_OUTER_ITERATIONS:
+        lines.append("%d outer iterations per step on a conical hopper: "
+                     "with the harmonic cap 4 give 106.7 where 8 and 16 "
+                     "give 120.6 (30 degrees, 16 cells); set "
+                     "'nOuterCorrectors %d;' in siloDict"
+                     % (outer, HOPPER_OUTER_ITERATIONS))
+    lines.append("conical hopper flow rates converge slowly with the "
+                 "cells (30 degrees, harmonic cap, 8 outer iterations: "
+                 "Q_hat 120.6, 135.5, 142.4, 147.6 with 16, 24, 32, 40 "
+                 "cells across the orifice; docs/hopper-table.md): check a "
+                 "resolution pair")
+    return lines
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     mesh = "--mesh" in argv
@@ -1147,12 +1187,8 @@ def main(argv=None):
     print("silomesh: mesh it with: %s"
           % "; ".join(cmd for _, cmd in geo.mesh_commands()))
     if geo.hopper is not None:
-        print("silomesh: WARNING: conical hopper flow rates are not yet "
-              "resolution-independent: at 30 degrees the structured mesh "
-              "gives 94.7, 122.7 and 134.0 with 16, 32 and 48 cells across "
-              "the orifice and 4 outer iterations, 170.3 at accurate (40 "
-              "cells, 8 iterations; docs/numerics.md \"The conical "
-              "hopper\"); check a resolution pair")
+        for line in hopper_warnings(argv[0], geo):
+            print("silomesh: WARNING: " + line)
     if mesh:
         return run_mesh_commands(argv[0], geo)
     return 0

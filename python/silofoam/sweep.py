@@ -116,6 +116,17 @@ def _replace_line(path, key, line):
 MODEL_FILES = ("transportProperties", "granularProperties")
 
 
+def set_eta_max_cap(path, cap):
+    """muICoeffs etaMaxCap of a transportProperties: the entry replaced
+    where the file has one, else added after etaMax."""
+    with open(path) as f:
+        has = re.search(r"(?m)^\s*etaMaxCap\s", f.read())
+    if has:
+        _edit(path, "etaMaxCap", cap)
+    else:
+        _replace_line(path, "etaMax", r"\g<0>\n        etaMaxCap   %s;" % cap)
+
+
 def make_case(case, tutorial, key, value, args):
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", tutorial), case)
     if args.flowing_start is not None:
@@ -137,13 +148,18 @@ def make_case(case, tutorial, key, value, args):
     if args.outer_iterations is not None:
         with open(silo) as f:
             text = f.read()
-        text, n = re.subn(r"(?m)^(\s*(preset|cellsAcross)\s+[^;]+;.*)$",
-                          r"\1\nnOuterCorrectors %d;"
-                          % args.outer_iterations, text, count=1)
-        if n != 1:
-            raise RuntimeError("%s: no preset or cellsAcross entry" % silo)
-        with open(silo, "w") as f:
-            f.write(text)
+        if re.search(r"(?m)^\s*nOuterCorrectors\s", text):
+            _edit(silo, "nOuterCorrectors", str(args.outer_iterations))
+        else:
+            text, n = re.subn(
+                r"(?m)^(\s*(preset|cellsAcross)\s+[^;]+;.*)$",
+                r"\1\nnOuterCorrectors %d;" % args.outer_iterations, text,
+                count=1)
+            if n != 1:
+                raise RuntimeError("%s: no preset or cellsAcross entry"
+                                   % silo)
+            with open(silo, "w") as f:
+                f.write(text)
     _edit(os.path.join(case, "system", "controlDict"), "endTime",
           repr(args.end_time))
     tp = os.path.join(case, "constant", "transportProperties")
@@ -153,8 +169,7 @@ def make_case(case, tutorial, key, value, args):
     if args.eta_max is not None:
         _edit(tp, "etaMax", repr(args.eta_max))
     if args.eta_max_cap is not None:
-        _replace_line(tp, "etaMax", r"\g<0>\n        etaMaxCap   %s;"
-                      % args.eta_max_cap)
+        set_eta_max_cap(tp, args.eta_max_cap)
     if args.nonlocal_A is not None:
         _replace_line(tp, "transportModel(?=\\s+muI;)",
                       "    transportModel  %s;"

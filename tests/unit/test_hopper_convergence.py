@@ -77,7 +77,7 @@ def test_sweep_commands_name_the_scheme():
     argv = hc.sweep_argv("n48_outer16")
     assert argv[argv.index("--orifice-cells") + 1] == "48"
     assert argv[argv.index("--outer-iterations") + 1] == "16"
-    assert "--eta-max-cap" not in argv
+    assert argv[argv.index("--eta-max-cap") + 1] == "min"
     argv = hc.sweep_argv("harmonic_n40_outer16")
     assert argv[argv.index("--eta-max-cap") + 1] == "harmonic"
 

@@ -335,3 +335,31 @@ def test_scheme_files(case_dir, lines, scheme, n_outer):
     assert pimple["nOuterCorrectors"] == n_outer
     assert pimple["nNonOrthogonalCorrectors"] == 0
     assert gp["dilatancy"] == {"type": "none"}
+
+
+@pytest.mark.parametrize("cap,outer,warned", [
+    ("harmonic", 8, []),
+    ("min", 8, ["etaMaxCap min on a conical hopper"]),
+    ("harmonic", 4, ["4 outer iterations per step on a conical hopper"]),
+])
+def test_hopper_warnings(case_dir, cap, outer, warned):
+    """silomesh warns a conical hopper of the eta cap and the outer
+    iterations that make its flow rate depend on the count (the
+    tutorial's harmonic cap and 8 iterations get only the grid note)."""
+    import os
+    import shutil
+    from conftest import ROOT
+    from silofoam import silomesh, sweep
+    src = os.path.join(ROOT, "tutorials", "silo", "conicalHopper")
+    for d in ("system", "constant"):
+        shutil.copytree(os.path.join(src, d), os.path.join(case_dir, d))
+    sweep.set_eta_max_cap(os.path.join(case_dir, "constant",
+                                       "transportProperties"), cap)
+    sweep._edit(os.path.join(case_dir, "system", "siloDict"),
+                "nOuterCorrectors", str(outer))
+    geo = silomesh.read_silo_dict(case_dir)
+    lines = silomesh.hopper_warnings(case_dir, geo)
+    assert lines[-1].startswith("conical hopper flow rates converge slowly")
+    assert [l for l in lines[:-1]] == [
+        l for l in lines[:-1] if any(l.startswith(w) for w in warned)]
+    assert len(lines) == 1 + len(warned)

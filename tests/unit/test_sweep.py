@@ -95,6 +95,8 @@ def test_outer_iterations_set_up_cases(tmp_path):
     case = os.path.join(top, "hopperHalfAngle_30")
     silo = read(os.path.join(case, "system", "siloDict"))
     assert silo["nOuterCorrectors"] == 16 and silo["orificeCells"] == 24
+    assert open(os.path.join(case, "system", "siloDict")).read().count(
+        "nOuterCorrectors") == 1
     pimple = read(os.path.join(case, "system", "fvSolution"))["PIMPLE"]
     assert pimple["nOuterCorrectors"] == 16
     assert "--job-name=hopper_accurate_n24_outer16" in open(
@@ -118,6 +120,12 @@ def test_eta_max_cap_option(tmp_path):
     assert tp["grains"]["muICoeffs"]["etaMaxCap"] == "harmonic"
     assert "--job-name=hopper_capharmonic" in open(
         os.path.join(top, "slurm.sh")).read()
+    # a file that has the entry gets it replaced, not doubled
+    path = os.path.join(top, "hopperHalfAngle_30", "constant",
+                        "transportProperties")
+    sweep.set_eta_max_cap(path, "min")
+    assert open(path).read().count("etaMaxCap") == 1
+    assert read(path)["grains"]["muICoeffs"]["etaMaxCap"] == "min"
     with pytest.raises(SystemExit):
         sweep.main(["hopper", "--eta-max-cap", "smooth", "--emit-slurm",
                     "--dir", str(tmp_path / "bad")])
