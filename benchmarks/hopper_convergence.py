@@ -225,7 +225,8 @@ def fit(levels):
     dx = np.array([ORIFICE / n for n, _ in levels])
     q = np.array([v for _, v in levels])
     free = richardson(dx, q)
-    if len(levels) > 3 and not well_posed(free):
+    if len(levels) == 3 or not well_posed(free):
+        # three levels fix the free order exactly, without an error
         return first_order(dx, q) + (True,)
     return tuple(free) + (False,)
 
@@ -245,19 +246,22 @@ def grid_lines(results, cap):
     lines = ["## Q̂ against the cells across the orifice: %s, 8 outer "
              "iterations" % CAP_TITLE[cap], "",
              "| θ | " + " | ".join("n = %d" % n for n in grid)
-             + " | Q₀ (Richardson, n ≥ %d) | order p | finest from Q₀ |"
-             % FIT_FROM, "|---" * (len(grid) + 4) + "|"]
+             + " | last step | Q₀ (Richardson, n ≥ %d) | order p | finest "
+             "from Q₀ |" % FIT_FROM, "|---" * (len(grid) + 5) + "|"]
     for angle in ANGLES:
         row = [results[grid_name(cap, n)].get(str(angle)) for n in grid]
         cells = ["%.2f%s" % (r["Q_hat"], "" if r["steady"] else " †")
                  if r else "" for r in row]
         levels = [(n, r["Q_hat"]) for n, r in zip(grid, row)
                   if r and n >= FIT_FROM]
-        extra = ["", "", ""]
+        extra = ["", "", "", ""]
+        if len(levels) >= 2:
+            extra[0] = "%+.1f %%" % (100 * (levels[-1][1] - levels[-2][1])
+                                     / levels[-2][1])
         if len(levels) >= 3:
             Q0, dQ0, p, dp, fixed = fit(levels)
-            extra = ["%.1f ± %.1f" % (Q0, dQ0),
-                     "1 (fixed: free order not determined)" if fixed
+            extra[1:] = ["%.1f ± %.1f" % (Q0, dQ0),
+                     "1 (fixed)" if fixed
                      else "%.2f ± %.2f" % (p, dp),
                      "%+.1f %%" % (100 * (levels[-1][1] - Q0) / Q0)]
         lines.append("| %d° | " % angle + " | ".join(cells + extra) + " |")
@@ -265,8 +269,13 @@ def grid_lines(results, cap):
     cells = [flat.get(grid_name(cap, n)) for n in grid]
     if any(cells):
         lines.append("| flat (blockMesh, expansion 1.3) | " + " | ".join(
-            "%.2f" % r["Q_hat"] if r else "" for r in cells) + " | | | |")
-    return lines + [""]
+            "%.2f" % r["Q_hat"] if r else "" for r in cells) + " | | | | |")
+    return lines + ["", "Last step: the change from the second-finest "
+                    "level to the finest.  Order 1 (fixed): the free-order "
+                    "fit is not determined by these levels, or there are "
+                    "three; Q₀ is then the first-order limit, an estimate, "
+                    "not a bound, where the steps shrink more slowly than "
+                    "first order.", ""]
 
 
 def table(args=None):

@@ -132,3 +132,29 @@ def test_harmonic_cap_matches_formula(case_dir):
         assert eta <= reference_eta(gamma, p) * (1 + 1e-12)
         below_min += eta < 0.99 * reference_eta(gamma, p)
     assert below_min >= 2       # the two caps differ where it matters
+
+
+def test_harmonic_cap_of_nonlocal_fluidity(case_dir):
+    """nonlocalFluidity honours etaMaxCap harmonic: in uniform simple shear
+    g = g_loc = |gammaDot|/mu(I), so eta = p/(g + p/etaMax) equals the
+    local harmonic formula (1e-9: the g solve's tolerance)."""
+    from foamcase import write_dict
+    make_rheometer_case(case_dir, coeffs=dict(MEDIUM, A=0.5, xiMax=10,
+                                              etaMaxCap="harmonic"),
+                        model="nonlocalFluidity")
+    write_dict(os.path.join(case_dir, "system", "fvSolution"), {
+        "solvers": {'"fluidity.*"': {
+            "solver": "PBiCGStab", "preconditioner": "DILU",
+            "tolerance": 1e-14, "relTol": 0}}})
+    _, out = run("granularRheometer", case_dir, log="log.rheometer")
+    rows = parse_rheometer(out)
+    assert len(rows) == len(POINTS)
+    c = MEDIUM
+    for (gamma, p), (_, _, _, eta, _) in zip(POINTS, rows):
+        if p <= 0:
+            assert eta == 0.0
+            continue
+        I = gamma * c["d"] / math.sqrt(p / RHO)
+        mu = c["mu_s"] + c["dmu"] * I / (c["I0"] + I)
+        ref = mu * p / (gamma + mu * p / c["etaMax"])
+        assert abs(eta - ref) <= 1e-9 * ref, (gamma, p, eta, ref)

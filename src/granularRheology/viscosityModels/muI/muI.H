@@ -11,6 +11,8 @@ Description
 
         nu = eta_c/rho,   eta_c = min(mu(I) p+/|gammaDot|, etaMax)
 
+    or, with etaMaxCap harmonic, 1/eta_c = |gammaDot|/(mu(I) p+) + 1/etaMax
+
     with eta_c the capped viscosity (see muIRheology for I, mu(I) and the p <= 0, |gammaDot| -> 0 limits).
 
     The pressure is the registered field 'p' (the solver's total pressure,
@@ -38,6 +40,7 @@ Usage
                 I0          0.6;
                 d           1;
                 etaMax      1800;
+                etaMaxCap   min;     // optional: min (default) or harmonic
                 writeFields false;   // optional: write I, muI, etaCapped
             }
         }

@@ -299,7 +299,7 @@ void Foam::viscosityModels::nonlocalFluidity::nuFromFluidity
     const volScalarField& p
 )
 {
-    // eta* = p+/g, capped at etaMax as in mu(I)
+    // eta* = p+/g, capped at etaMax as in mu(I) (etaMaxCap min or harmonic)
     const dimensionedScalar rho("rho", dimDensity, rheology_.rho());
     const dimensionedScalar pZero(p.dimensions(), Zero);
     const dimensionedScalar etaMax
@@ -309,7 +309,14 @@ void Foam::viscosityModels::nonlocalFluidity::nuFromFluidity
     const dimensionedScalar gSmall("gSmall", g_.dimensions(), VSMALL);
     const volScalarField pPlus(max(p, pZero));
 
-    nu_ = pPlus/max(g_, pPlus/etaMax + gSmall)/rho;
+    if (rheology_.harmonicCap())
+    {
+        nu_ = pPlus/(g_ + pPlus/etaMax + gSmall)/rho;
+    }
+    else
+    {
+        nu_ = pPlus/max(g_, pPlus/etaMax + gSmall)/rho;
+    }
     nu_.correctBoundaryConditions();
 }
 

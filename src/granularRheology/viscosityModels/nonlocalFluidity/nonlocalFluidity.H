@@ -13,7 +13,8 @@ Description
         xi = A d sqrt((mu_s + dmu - mu)/(dmu (mu - mu_s))),   xi <= xiMax,
 
     and the viscosity is eta = p+/g, capped at etaMax like mu(I):
-    eta* = p+/max(g, p+/etaMax + VSMALL).
+    eta* = p+/max(g, p+/etaMax + VSMALL), or with etaMaxCap harmonic
+    eta* = p+/(g + p+/etaMax + VSMALL).
 
     - The paper's Eq. (non_local) has no length; xi must be one, so A is
       multiplied by the grain diameter d (A is dimensionless).
