@@ -231,7 +231,7 @@ def fit(levels):
     return tuple(free) + (False,)
 
 
-CAP_TITLE = {"min": "etaMaxCap min (the default: eta = min(mu p/|γ̇|, "
+CAP_TITLE = {"min": "etaMaxCap min (the default: η = min(μ p/|γ̇|, "
                      "η_max))",
              "harmonic": "etaMaxCap harmonic (1/η = |γ̇|/(μ p) + "
                           "1/η_max)"}

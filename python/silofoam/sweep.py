@@ -18,6 +18,9 @@ tutorials' t = 2, 4, ... are: tests/reliability/test_sweep_extend.py).
 (siloDict 'preset P; orificeCells n;'), for a resolution pair.
 --outer-iterations N: N outer iterations per step instead of the preset's
 (siloDict nOuterCorrectors N; folder suffix _outer<N>).
+--eta-max-cap min|harmonic: how muI caps eta at etaMax (muICoeffs
+etaMaxCap; folder suffix _cap<cap>); the conical hopper needs harmonic
+for a flow rate that does not depend on the outer iterations' count.
 
 --coulomb-wall MU: the walls patch a coulombWall (Coulomb friction
 mu_w = MU) instead of noSlip, and fvSolution without relaxationFactors

@@ -214,8 +214,16 @@ def test_bad_scheme_is_refused(case_dir, lines, text):
      "give one of 'preset', 'cellsAcross' or the graded entries"),
     ("preset accurate;\norificeCells 20.5;\n",
      "entry 'orificeCells' = 20.5 must be an integer >= 2"),
+    ("preset standard;\nnOuterCorrectors 8;\n",
+     "entry 'nOuterCorrectors' with the viscousLimit scheme (preset "
+     "standard)"),
+    ("preset accurate;\nnOuterCorrectors 1;\n",
+     "entry 'nOuterCorrectors' = 1 must be an integer >= 2"),
+    ("preset accurate;\nnOuterCorrectors 8.5;\n",
+     "entry 'nOuterCorrectors' = 8.5 must be an integer >= 2"),
 ])
-def test_bad_orifice_cells_override_is_refused(case_dir, lines, text):
+def test_bad_override_is_refused(case_dir, lines, text):
+    """The preset overrides orificeCells and nOuterCorrectors."""
     test_graded_dict_combinations_are_refused(case_dir, lines, text)
 
 
@@ -239,19 +247,6 @@ def test_orifice_cells_override_keeps_the_preset_scheme(case_dir):
     assert pimple["nOuterCorrectors"] == 8
     assert "preset accurate, orificeCells 20" in open(os.path.join(
         case_dir, "system", "presetSolution")).read()
-
-
-@pytest.mark.parametrize("lines,text", [
-    ("preset standard;\nnOuterCorrectors 8;\n",
-     "entry 'nOuterCorrectors' with the viscousLimit scheme (preset "
-     "standard)"),
-    ("preset accurate;\nnOuterCorrectors 1;\n",
-     "entry 'nOuterCorrectors' = 1 must be an integer >= 2"),
-    ("preset accurate;\nnOuterCorrectors 8.5;\n",
-     "entry 'nOuterCorrectors' = 8.5 must be an integer >= 2"),
-])
-def test_bad_outer_iteration_override_is_refused(case_dir, lines, text):
-    test_graded_dict_combinations_are_refused(case_dir, lines, text)
 
 
 @pytest.mark.parametrize("lines,n_outer,name", [
