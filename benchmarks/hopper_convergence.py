@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""The conical hopper's half-angle sweep, converged in its outer
-iterations and in its cells (issue M).
+"""The conical hopper's half-angle sweep against its cells, its outer
+iterations and the eta cap (issue M).
 
     benchmarks/hopper_convergence.py run   [--only LEVEL,...] [--jobs 2]
     benchmarks/hopper_convergence.py table
@@ -9,9 +9,10 @@ LEVELS: the half-angle sweep (15, 30, 45, 60 degrees; D_s = 60 d,
 H = 200 d, fill 180 d, D = 9.375 d, medium friction, noSlip walls, t = 0
 ... 16 from rest, Q_hat over t >= 8) at the accurate preset's scheme
 (courant, 8 outer iterations per step) with n = 16 ... 48 cells across the
-orifice, plus two checks of the outer loop: 16 iterations at the finest
-level, and the 4 iterations of the fast / courant32 / courant48 presets
-at n = 40, which put the hopper on another steady state (docs/numerics.md
+orifice, for each muI etaMaxCap (min, the default, and harmonic), plus
+checks of the outer loop: 16 iterations (min at n = 48, harmonic at
+n = 40), and the 4 iterations of the fast / courant32 / courant48 presets
+at n = 40 (min), which put the hopper on another state (docs/numerics.md
 "Session 17").  FLAT: the flat-bottomed cylinder of the same size (a
 blockMesh wedge, the graded entries with expansion ratio 1.3, as the
 presets' margins do not fit D_s = 60 d), which a 60-degree hopper should
@@ -63,12 +64,19 @@ ORIFICE = 9.375
 GRID = (16, 24, 32, 40, 48)
 #: the muI etaMaxCap of each series: min (the default) and harmonic
 CAPS = ("min", "harmonic")
+#: the flat cylinder's levels (8 outer iterations) of each cap
+FLAT = (24, 32, 40)
+#: the Richardson fit's levels
+FIT_FROM = 24
+#: the runs' end and the start of the fit window
+END_TIME, SKIP = 16.0, 8.0
 #: name: (cells across the orifice, outer iterations, etaMaxCap, what it
 #: checks)
 LEVELS = {}
 
 
 def _levels():
+    """The study's levels: the grid series of each cap and the checks."""
     LEVELS.clear()
     for cap in CAPS:
         prefix = "" if cap == "min" else cap + "_"
@@ -81,14 +89,12 @@ def _levels():
                                       "outer iterations: 16")
 
 
+_levels()
+
+
 def grid_name(cap, n):
+    """The level (and flat case) name of cap's grid series at n cells."""
     return ("" if cap == "min" else cap + "_") + "n%d" % n
-#: the flat cylinder's levels (8 outer iterations) of each cap
-FLAT = (24, 32, 40)
-#: the Richardson fit's levels
-FIT_FROM = 24
-#: the runs' end and the start of the fit window
-END_TIME, SKIP = 16.0, 8.0
 
 
 def level_dir(name):
@@ -351,9 +357,6 @@ def main(argv=None):
     if a.smoke:
         smoke()
     return run(a) if a.mode == "run" else table(a)
-
-
-_levels()
 
 
 def smoke():

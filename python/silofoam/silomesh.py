@@ -1151,7 +1151,8 @@ def hopper_warnings(case, geo):
                      "degrees, 16 cells across the orifice: Q_hat 94.7, "
                      "150.1 and 95.2 with 4, 8 and 16); set 'etaMaxCap "
                      "harmonic;' in the grains' coefficients, whose 8 and "
-                     "16 iterations agree (docs/numerics.md \"Session 17\")")
+                     "16 iterations agree within 0.01 % there and 4 % at 40 "
+                     "cells (docs/numerics.md \"Session 17\")")
     outer = dict(solution_entries(geo.controls)).get("nOuterCorrectors", 1)
     if outer < HOPPER_OUTER_ITERATIONS:
         lines.append("%d outer iterations per step on a conical hopper: "

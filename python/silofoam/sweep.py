@@ -374,7 +374,8 @@ def main(argv=None):
     ap.add_argument("--eta-max", type=float, default=None)
     ap.add_argument("--eta-max-cap", choices=("min", "harmonic"),
                     default=None, help="muI etaMaxCap: how eta is capped "
-                    "at etaMax (default: the tutorial's, min)")
+                    "at etaMax (default: the tutorial's; harmonic for the "
+                    "conical hopper, min elsewhere)")
     ap.add_argument("--nonlocal-A", type=float, default=None, metavar="A",
                     help="nonlocalFluidity with this A (0: muI)")
     ap.add_argument("--xi-max", type=float, default=None,

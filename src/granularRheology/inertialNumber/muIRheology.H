@@ -18,9 +18,10 @@ Description
         eta*     = min(eta, etaMax)            (etaMaxCap min, default)
         1/eta*   = 1/eta + 1/etaMax            (etaMaxCap harmonic)
 
-    The harmonic cap is smooth in |gammaDot|: its outer iterations give a
-    flow rate that no longer depends on their count on the conical
-    hopper, where the kink of min makes it jump by up to 60 %
+    The harmonic cap is smooth in |gammaDot|.  On the conical hopper the
+    kink of min makes the flow rate jump with the outer iterations'
+    count (by 58 % between 4 and 8 at 16 orifice cells); with harmonic 8
+    and 16 iterations agree within 0.01 % there and 4 % at 40 cells
     (docs/numerics.md "Session 17").  It lowers the stress below the
     yield rate mu p+/etaMax by up to half, and above it by the factor
     1/(1 + mu p+/(etaMax |gammaDot|)); both caps tend to the same limit
