@@ -355,6 +355,6 @@ def test_hopper_warnings(case_dir, cap, outer, warned):
     geo = silomesh.read_silo_dict(case_dir)
     lines = silomesh.hopper_warnings(case_dir, geo)
     assert lines[-1].startswith("conical hopper flow rates converge slowly")
-    assert [l for l in lines[:-1]] == [
-        l for l in lines[:-1] if any(l.startswith(w) for w in warned)]
     assert len(lines) == 1 + len(warned)
+    for line, start in zip(lines, warned):
+        assert line.startswith(start)
