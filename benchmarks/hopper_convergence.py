@@ -53,6 +53,7 @@ sys.path.insert(0, os.path.join(ROOT, "python"))
 sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
 from accuracy_study import first_order, richardson, well_posed  # noqa: E402
 from silofoam import sweep  # noqa: E402
+from silofoam.silomesh import GRADED_PRESET  # noqa: E402
 
 WORK = os.path.join(ROOT, "run", "sweeps", "hopper_convergence")
 RESULTS = os.path.join(ROOT, "benchmarks", "results",
@@ -129,10 +130,13 @@ def make_flat(case, n, cap="min"):
         text, k = re.subn(r"(?m)^(%s\s+)[^;]+;" % key, r"\g<1>%s;" % value,
                           text)
         assert k == 1, key
+    # the presets' bulk cells and margin, a faster growth to fit D_s
     text, k = re.subn(r"(?m)^preset\s+[^;]+;.*$",
-                      "orificeCells %d;\nbulkCellSize 3.125;\n"
-                      "refinementMargin 9.375;\nexpansionRatio 1.3;\n"
-                      "scheme courant;\nnOuterCorrectors 8;" % n, text)
+                      "orificeCells %d;\nbulkCellSize %r;\n"
+                      "refinementMargin %r;\nexpansionRatio 1.3;\n"
+                      "scheme courant;\nnOuterCorrectors 8;"
+                      % (n, GRADED_PRESET["bulkCellSize"],
+                         GRADED_PRESET["refinementMargin"]), text)
     assert k == 1
     with open(path, "w") as f:
         f.write(text)
@@ -147,9 +151,9 @@ def run_flat(cap_n):
         return case, 0.0
     shutil.rmtree(case, ignore_errors=True)
     make_flat(case, n, cap)
-    t0 = time.time()
     sweep._edit(os.path.join(case, "system", "controlDict"), "endTime",
                 repr(END_TIME))
+    t0 = time.time()
     subprocess.run(["bash", "-c", sweep.case_script(case, 1, None, END_TIME,
                                                     SKIP)], check=True)
     return case, time.time() - t0
@@ -267,9 +271,8 @@ def grid_lines(results, cap):
         if len(levels) >= 3:
             Q0, dQ0, p, dp, fixed = fit(levels)
             extra[1:] = ["%.1f ± %.1f" % (Q0, dQ0),
-                     "1 (fixed)" if fixed
-                     else "%.2f ± %.2f" % (p, dp),
-                     "%+.1f %%" % (100 * (levels[-1][1] - Q0) / Q0)]
+                         "1 (fixed)" if fixed else "%.2f ± %.2f" % (p, dp),
+                         "%+.1f %%" % (100 * (levels[-1][1] - Q0) / Q0)]
         lines.append("| %d° | " % angle + " | ".join(cells + extra) + " |")
     flat = results.get("flat", {})
     cells = [flat.get(grid_name(cap, n)) for n in grid]

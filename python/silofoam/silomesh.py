@@ -1137,15 +1137,15 @@ def hopper_warnings(case, geo):
     they make the flow rate depend on the count, and the slow grid
     convergence."""
     lines = []
-    caps = set()
+    cap = None
     try:
         tp = read(os.path.join(case, "constant", "transportProperties"))
         grains = tp[tp["phases"][0]]
         coeffs = grains.get(grains["transportModel"] + "Coeffs", grains)
-        caps.add(coeffs.get("etaMaxCap", "min"))
+        cap = coeffs.get("etaMaxCap", "min")
     except (OSError, FoamDictError, KeyError, IndexError, TypeError):
         pass
-    if "min" in caps:
+    if cap == "min":
         lines.append("etaMaxCap min on a conical hopper: its flow rate "
                      "then depends on the outer iterations' count (30 "
                      "degrees, 16 cells across the orifice: Q_hat 94.7, "

@@ -5,6 +5,7 @@ results file, its sweep commands and its flat-bottomed reference case
 import json
 import os
 
+import numpy as np
 import pytest
 
 from conftest import benchmark_module
@@ -28,7 +29,7 @@ def test_fit_falls_back_to_first_order():
     Q0, _, order, _, fixed = hc.fit(levels)
     assert fixed and order == 1.0
     dx = [hc.ORIFICE / n for n, _ in levels]
-    slope, icept = __import__("numpy").polyfit(dx, [q for _, q in levels], 1)
+    _, icept = np.polyfit(dx, [q for _, q in levels], 1)
     assert Q0 == pytest.approx(icept, rel=1e-9)
 
 
