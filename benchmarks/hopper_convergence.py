@@ -460,7 +460,12 @@ def table(args=None):
              "at n = 32, the 45° one by 13–17 % and the 15° one by "
              "+20 % over a factor 4: these are not converged either "
              "(docs/numerics.md "
-             "\"Session 19\").", ""]
+             "\"Session 19\"). At n = 16 the face flux's pressure "
+             "smoothing chooses the 45° state (Q̂ 25.1 … 135.9 among four "
+             "forms of it at Δt 0.025, every loop converged), and at "
+             "n = 32 the 30° one gives 144.1, 110.2, 125.5 and 81.9 at "
+             "Δt 0.025, 0.0125, 0.00625 and 0.003125 (docs/numerics.md "
+             "\"Session 20\").", ""]
     lines += full_lines(results)
     for cap in CAPS:
         lines += grid_lines(results, cap)

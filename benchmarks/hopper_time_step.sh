@@ -21,6 +21,12 @@
 #   outerN       nOuterCorrectors N (e.g. outer16)
 #   etaMaxN      etaMax N (e.g. etaMax600)
 #   capCAP       muI etaMaxCap CAP instead of harmonic (capmin)
+#   cellsN       orificeCells N across the orifice instead of the
+#                preset's 16 (e.g. cells32)
+#   flat         the flat-bottomed cylinder of the same size instead of
+#                the cone (hopper_convergence.py's: graded, expansion
+#                ratio 1.3, scheme courant), with the hopper's numerics
+#                given in siloDict (ddtFluxCorrection full)
 #   relaxUF      every equation's relaxation factor F instead of 1 (e.g.
 #                relaxU0.5): the momentum diagonal A divided by F, so the
 #                1/A of the face flux's pressure smoothing times F, while
@@ -40,7 +46,7 @@ root="$(cd "$(dirname "$0")/.." && pwd -P)"
 . "$root/etc/bashrc"
 tEnd=${HOPPER_END_TIME:-16}
 if [ "${1:-}" = "--smoke" ]; then
-    set -- smoke_hopper_time_step 0.025 norelax uncorrected
+    set -- smoke_hopper_time_step 0.025 norelax uncorrected cells12
     tEnd=0.5
 fi
 [ $# -ge 2 ] || { sed -n 8,11p "$0"; exit 2; }
@@ -58,7 +64,23 @@ sed -i "s/^\(preset .*\)$/\1\nmaxDeltaT $dt;/" system/siloDict
 set_entry endTime "$tEnd" system/controlDict
 # entries silomesh reads: before meshing
 for v in "$@"; do
+    [ "$v" = flat ] || continue
+    sed -i '/^hopperHalfAngle \|^hopperMesh /d' system/siloDict
+    sed -i "s/^preset .*$/orificeCells 16;\nbulkCellSize 3.125;\nrefinementMargin 9.375;\nexpansionRatio 1.3;\nscheme courant;\nddtFluxCorrection full;/" \
+        system/siloDict
+    grep -q "^scheme courant;" system/siloDict \
+        || { echo "$script: no preset entry to replace" >&2; exit 1; }
+done
+for v in "$@"; do
     case $v in
+    flat) ;;
+    cells*)
+        if grep -q "^ *orificeCells " system/siloDict; then
+            set_entry orificeCells "${v#cells}" system/siloDict
+        else
+            sed -i "s/^\(preset .*\)$/\1\norificeCells ${v#cells};/" \
+                system/siloDict
+        fi ;;
     gmsh) set_entry hopperMesh gmsh system/siloDict ;;
     angle*) set_entry hopperHalfAngle "${v#angle}" system/siloDict ;;
     outer*) set_entry nOuterCorrectors "${v#outer}" system/siloDict ;;
@@ -71,7 +93,7 @@ done
 # files silomesh writes: after meshing
 for v in "$@"; do
     case $v in
-    gmsh|angle*|outer*|etaMax*|cap*) ;;
+    gmsh|angle*|outer*|etaMax*|cap*|cells*|flat) ;;
     ddt*)
         set_entry ddtFluxCorrection "${v#ddt}" system/presetNumerics ;;
     relaxU*)

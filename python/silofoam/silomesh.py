@@ -1179,12 +1179,16 @@ def run_mesh_commands(case, geo):
 
 #: the outer iterations per step a conical hopper needs
 HOPPER_OUTER_ITERATIONS = 8
+#: below this many cells across the orifice the face flux's pressure
+#: smoothing chooses a conical hopper's state (docs/numerics.md "Session 20")
+HOPPER_SMOOTHING_CELLS = 32
 
 
 def hopper_warnings(case, geo):
     """What a conical hopper case should be told (docs/numerics.md "The
-    conical hopper", sessions 17 to 19): its eta cap and outer
-    iterations where they make the flow rate depend on the count, and the
+    conical hopper", sessions 17 to 20): its eta cap and outer
+    iterations where they make the flow rate depend on the count, too few
+    cells across the orifice for the flow rate to be the model's, and the
     flow rate's dependence on the time step and the cells."""
     lines = []
     cap = None
@@ -1209,6 +1213,17 @@ def hopper_warnings(case, geo):
                      "123.4 (30 degrees, 16 cells); set "
                      "'nOuterCorrectors %d;' in siloDict"
                      % (outer, HOPPER_OUTER_ITERATIONS))
+    cells = (geo.graded or {}).get("orificeCells")
+    if cells is not None and cells < HOPPER_SMOOTHING_CELLS:
+        lines.append("%d cells across the orifice of a conical hopper: "
+                     "there the face flux's pressure smoothing chooses "
+                     "between a flowing and a blocked, creeping orifice "
+                     "(45 degrees, 16 cells, step 0.025, converged loops: "
+                     "Q_hat 135.9 with the full flux correction, 101.1 "
+                     "without it, 25.1 with relaxation factor 0.5); from "
+                     "%d cells the corrections differ by a few per cent "
+                     "(docs/numerics.md \"Session 20\")"
+                     % (cells, HOPPER_SMOOTHING_CELLS))
     lines.append("conical hopper flow rates are not converged: with the "
                  "full flux correction silomesh writes for hoppers, the "
                  "30-degree hopper (harmonic cap, 8 outer iterations, 16 "
@@ -1216,9 +1231,10 @@ def hopper_warnings(case, geo):
                  "116.2, 118.9 and 121.3 with the largest step 0.025, "
                  "0.0125, 0.00625, 0.003125 and 0.0015625, but the "
                  "45-degree one 135.9, 117.6, 99.5 and 82.3, and with 32 "
-                 "cells the 30-degree one gives 144.1 and 110.2 at 0.025 "
-                 "and 0.0125; compare cases at one mesh and one time step "
-                 "only (docs/numerics.md \"Session 19\", "
+                 "cells the 30-degree one gives 144.1, 110.2, 125.5 and "
+                 "81.9 at 0.025, 0.0125, 0.00625 and 0.003125; compare "
+                 "cases at one mesh and one time step only "
+                 "(docs/numerics.md \"Session 19\", \"Session 20\", "
                  "docs/hopper-table.md)")
     return lines
 

@@ -27,7 +27,7 @@ EXPECT = {
     "hele_shaw_schemes.sh": "smoke_hele_shaw_schemes (courant N = 32",
     "hopper_convergence.py": "| flat (blockMesh, expansion 1.3) | ",
     "hopper_time_step.sh": "smoke_hopper_time_step (hopper, dt 0.025, "
-                           "norelax uncorrected): wall",
+                           "norelax uncorrected cells12): wall",
     "paper_figures.py": "| mu(I), medium friction | ",
     "parallel_speedup.sh": "speed-up",
     "silo_case.sh": "mass balance: max relative error",

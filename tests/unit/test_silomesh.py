@@ -363,16 +363,18 @@ def test_scheme_files(case_dir, lines, scheme, n_outer):
     assert gp["dilatancy"] == {"type": "none"}
 
 
-@pytest.mark.parametrize("cap,outer,warned", [
-    ("harmonic", 8, []),
-    ("min", 8, ["etaMaxCap min on a conical hopper"]),
-    ("harmonic", 4, ["4 outer iterations per step on a conical hopper"]),
+@pytest.mark.parametrize("cap,outer,cells,warned", [
+    ("harmonic", 8, None, ["16 cells across the orifice of a conical"]),
+    ("harmonic", 8, 32, []),
+    ("min", 8, 32, ["etaMaxCap min on a conical hopper"]),
+    ("harmonic", 4, 32, ["4 outer iterations per step on a conical hopper"]),
 ])
-def test_hopper_warnings(case_dir, cap, outer, warned):
+def test_hopper_warnings(case_dir, cap, outer, cells, warned):
     """silomesh warns a conical hopper of the eta cap and the outer
-    iterations that make its flow rate depend on the count (the
-    tutorial's harmonic cap and 8 iterations get only the time-step and
-    grid note)."""
+    iterations that make its flow rate depend on the count, and of fewer
+    than 32 cells across the orifice, where the face flux's smoothing
+    chooses its state (the tutorial's 16 cells; with 32, its harmonic cap
+    and 8 iterations get only the time-step and grid note)."""
     import os
     import shutil
     from conftest import ROOT
@@ -384,7 +386,11 @@ def test_hopper_warnings(case_dir, cap, outer, warned):
                                        "transportProperties"), cap)
     sweep._edit(os.path.join(case_dir, "system", "siloDict"),
                 "nOuterCorrectors", str(outer))
+    if cells is not None:
+        with open(os.path.join(case_dir, "system", "siloDict"), "a") as f:
+            f.write("orificeCells %d;\n" % cells)
     geo = silomesh.read_silo_dict(case_dir)
+    assert geo.graded["orificeCells"] == (cells or 16)
     lines = silomesh.hopper_warnings(case_dir, geo)
     assert lines[-1].startswith("conical hopper flow rates are not "
                                 "converged: with the full flux correction")
