@@ -16,7 +16,11 @@ at n = 40 (min), which put the hopper on another state (docs/numerics.md
 "Session 17"), and of the time step: the largest step 0.025 divided by
 2, 4 and 8 (harmonic at n = 16), by 2 at n = 32 and with
 min at n = 16, which moves the hopper's flow rate by tens of per cent
-("Session 18").  FLAT: the flat-bottomed cylinder of the same size (a
+("Session 18").  RELAXED: session 22's series with the viscosity relaxed
+between 32 outer iterations (the conicalHopper tutorial's loop since
+session 21), n = 16, 32, 48 (48 at 30 and 45 degrees only), the 15-degree
+hopper also relaxed by 0.2, which its loop needs.  FLAT: the
+flat-bottomed cylinder of the same size (a
 blockMesh wedge, the graded entries with expansion ratio 1.3, as the
 presets' margins do not fit D_s = 60 d), which a 60-degree hopper should
 approach.
@@ -83,6 +87,25 @@ DT = 0.025
 LEVELS = {}
 #: the full flux correction's levels (session 19): (n, largest dt)
 FULL = ((16, DT), (16, 0.00625), (32, DT), (32, 0.0125))
+#: the relaxed loop's levels (session 22): name -> (n, outer iterations,
+#: the viscosity's relaxation factor, half-angles); harmonic cap, the full
+#: flux correction, the presets' step
+RELAXED = {}
+#: the flat cylinder's relaxed levels: (n, relaxation factor)
+FLAT_RELAXED = ((16, 0.3), (32, 0.3))
+
+
+def relaxed_name(n, factor):
+    """The level (and flat case) name of the loop relaxed by factor."""
+    return "relaxed%s_n%d" % ("" if factor == 0.3 else "%g" % factor, n)
+
+
+def _relaxed_levels():
+    RELAXED.clear()
+    for n, angles in ((16, ANGLES), (32, ANGLES), (48, (30, 45))):
+        RELAXED[relaxed_name(n, 0.3)] = (n, 32, 0.3, angles)
+    for n in (16, 32):
+        RELAXED[relaxed_name(n, 0.2)] = (n, 32, 0.2, (15,))
 
 
 def _levels():
@@ -127,6 +150,7 @@ def grid_name(cap, n):
 
 
 _levels()
+_relaxed_levels()
 
 
 def level_dir(name):
@@ -141,6 +165,17 @@ def flat_name(cap, n, dt=None):
 
 def flat_case(cap, n, dt=None):
     return os.path.join(WORK, "flat", flat_name(cap, n, dt))
+
+
+def relaxed_argv(name):
+    """silofoam.sweep's arguments of a relaxed level."""
+    n, outer, factor, angles = RELAXED[name]
+    return ["hopper", "--preset", "accurate", "--end-time", repr(END_TIME),
+            "--skip", repr(SKIP), "--dir", level_dir(name), "--values",
+            ",".join(str(a) for a in angles), "--orifice-cells", str(n),
+            "--outer-iterations", str(outer), "--eta-relaxation",
+            repr(factor), "--max-delta-t", repr(DT),
+            "--ddt-flux-correction", "full", "--eta-max-cap", "harmonic"]
 
 
 def flat_cases(cap):
@@ -182,9 +217,11 @@ def flat_mesh_entries(n):
                GRADED_PRESET["refinementMargin"], FLAT_EXPANSION))
 
 
-def make_flat(case, n, cap="min", dt=None):
+def make_flat(case, n, cap="min", dt=None, outer=8, factor=None):
     """The cylinder tutorial as a D_s = 60 d flat-bottomed hopper (with
-    the largest time step dt where it is not the presets')."""
+    the largest time step dt where it is not the presets'), with outer
+    iterations per step and the viscosity relaxed by factor between them
+    where it is given."""
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "cylinder"),
                     case)
     path = os.path.join(case, "system", "siloDict")
@@ -196,23 +233,34 @@ def make_flat(case, n, cap="min", dt=None):
                           text)
         assert k == 1, key
     text, k = re.subn(r"(?m)^preset\s+[^;]+;.*$",
-                      flat_mesh_entries(n) + "\nnOuterCorrectors 8;%s"
-                      % ("" if dt in (None, DT) else
+                      flat_mesh_entries(n) + "\nnOuterCorrectors %d;%s"
+                      % (outer, "" if dt in (None, DT) else
                          "\nmaxDeltaT %r;" % dt), text)
     assert k == 1
     with open(path, "w") as f:
         f.write(text)
     sweep.set_eta_max_cap(os.path.join(case, "constant",
                                        "transportProperties"), cap)
+    if factor is not None:
+        sweep.set_relaxation(os.path.join(case, "system", "fvSolution"),
+                             factor)
 
 
 def run_flat(cap_n_dt):
+    """Run one flat case: (cap, n, dt), or ("relaxed", n, factor) for the
+    harmonic cap with the relaxed loop."""
     cap, n, dt = cap_n_dt
-    case = flat_case(cap, n, dt)
+    if cap == "relaxed":
+        case = os.path.join(WORK, "flat", relaxed_name(n, dt))
+    else:
+        case = flat_case(cap, n, dt)
     if os.path.exists(os.path.join(case, "flowRate.json")):
         return case, 0.0
     shutil.rmtree(case, ignore_errors=True)
-    make_flat(case, n, cap, dt)
+    if cap == "relaxed":
+        make_flat(case, n, "harmonic", None, 32, dt)
+    else:
+        make_flat(case, n, cap, dt)
     sweep._edit(os.path.join(case, "system", "controlDict"), "endTime",
                 repr(END_TIME))
     t0 = time.time()
@@ -247,12 +295,18 @@ def collect(results):
             case = os.path.join(level_dir(name), "hopperHalfAngle_%g" % angle)
             if os.path.exists(os.path.join(case, "flowRate.json")):
                 results.setdefault(name, {})[str(angle)] = measure(case)
-    for cap in CAPS:
-        for c in flat_cases(cap):
-            case = flat_case(*c)
+    for name, (_, _, _, angles) in RELAXED.items():
+        for angle in angles:
+            case = os.path.join(level_dir(name), "hopperHalfAngle_%g" % angle)
             if os.path.exists(os.path.join(case, "flowRate.json")):
-                results.setdefault("flat", {})[flat_name(*c)] = \
-                    measure(case)
+                results.setdefault(name, {})[str(angle)] = measure(case)
+    flat = [(flat_case(*c), flat_name(*c)) for cap in CAPS
+            for c in flat_cases(cap)]
+    flat += [(os.path.join(WORK, "flat", relaxed_name(*nf)),
+              relaxed_name(*nf)) for nf in FLAT_RELAXED]
+    for case, name in flat:
+        if os.path.exists(os.path.join(case, "flowRate.json")):
+            results.setdefault("flat", {})[name] = measure(case)
     return results
 
 
@@ -268,24 +322,31 @@ def save(results):
         json.dump(results, f, indent=1, sort_keys=True)
 
 
+FLAT_GROUPS = ["flat_" + cap for cap in CAPS] + ["flat_relaxed"]
+
+
 def run(args):
     names = args.only.split(",") if args.only else \
-        list(LEVELS) + ["flat_" + cap for cap in CAPS]
-    unknown = [m for m in names if m not in LEVELS
-               and m not in ["flat_" + cap for cap in CAPS]]
+        list(LEVELS) + list(RELAXED) + FLAT_GROUPS
+    unknown = [m for m in names if m not in LEVELS and m not in RELAXED
+               and m not in FLAT_GROUPS]
     if unknown:
-        print("hopper_convergence: unknown level %s; allowed: %s, %s"
-              % (unknown[0], ", ".join(LEVELS),
-                 ", ".join("flat_" + cap for cap in CAPS)), file=sys.stderr)
+        print("hopper_convergence: unknown level %s; allowed: %s"
+              % (unknown[0], ", ".join(list(LEVELS) + list(RELAXED)
+                                       + FLAT_GROUPS)), file=sys.stderr)
         return 2
     t0 = time.time()
     for name in names:
-        if name.startswith("flat_"):
+        if name in FLAT_GROUPS:
             cap = name[len("flat_"):]
+            cases = [("relaxed",) + nf for nf in FLAT_RELAXED] \
+                if cap == "relaxed" else flat_cases(cap)
             with cf.ThreadPoolExecutor(args.jobs) as ex:
-                for case, wall in ex.map(run_flat, flat_cases(cap)):
+                for case, wall in ex.map(run_flat, cases):
                     print("flat %s: %.0f s" % (case, wall), flush=True)
-        elif sweep.main(sweep_argv(name) + ["--jobs", str(args.jobs)]):
+        elif sweep.main((relaxed_argv(name) if name in RELAXED
+                         else sweep_argv(name)) + ["--jobs",
+                                                   str(args.jobs)]):
             return 1
         save(collect(load()))
     print("hopper_convergence: %.0f s in all" % (time.time() - t0))
@@ -443,6 +504,60 @@ def full_lines(results):
                     "the step; docs/numerics.md \"Session 19\").", ""]
 
 
+def relaxed_lines(results):
+    """Session 22's table: Q_hat of each angle and relaxation factor at
+    each n of the relaxed levels, the change per refinement, a first-order
+    limit from three levels, the mean eta change and the flat cylinder."""
+    grid = sorted({n for n, _, _, _ in RELAXED.values()})
+    rows = []
+    for angle in ANGLES:
+        for factor in sorted({f for _, _, f, _ in RELAXED.values()},
+                             reverse=True):
+            got = [results.get(relaxed_name(n, factor), {}).get(str(angle))
+                   for n in grid]
+            if any(got):
+                rows.append(("%d°" % angle, factor, got))
+    flat = results.get("flat", {})
+    got = [flat.get(relaxed_name(n, 0.3)) for n in grid]
+    if any(got):
+        rows.append(("flat (blockMesh, expansion 1.3)", 0.3, got))
+    if not rows:
+        return []
+    head = ["n = %d" % n for n in grid]
+    head += ["n %d → %d" % nn for nn in zip(grid, grid[1:])]
+    head += ["Q₀ (first order, three levels)", "mean η change"]
+    outer = "/".join(str(o) for o in sorted({o for _, o, _, _ in
+                                              RELAXED.values()}))
+    lines = ["## The relaxed loop (session 22): the viscosity relaxed by W "
+             "between %s outer iterations, harmonic cap, the full flux "
+             "correction, Δt %g" % (outer, DT), "",
+             "| θ | W | " + " | ".join(head) + " |",
+             "|---" * (len(head) + 2) + "|"]
+    for first, factor, got in rows:
+        cells = ["%.2f%s" % (r["Q_hat"], "" if r["steady"] else " †")
+                 if r else "" for r in got]
+        for a, b in zip(got, got[1:]):
+            cells.append("%+.1f %%" % (100 * (b["Q_hat"] - a["Q_hat"])
+                                       / a["Q_hat"]) if a and b else "")
+        levels = [(n, r["Q_hat"]) for n, r in zip(grid, got) if r]
+        if len(levels) == 3:
+            Q0, dQ0, _, _, _ = fit(levels)
+            cells.append("%.1f ± %.1f" % (Q0, dQ0))
+        else:
+            cells.append("")
+        etas = [r["eta_change"] for r in got if r]
+        cells.append("%.1e … %.1e" % (min(etas), max(etas)))
+        lines.append("| %s | %g | " % (first, factor) + " | ".join(cells)
+                     + " |")
+    return lines + ["", "W: the fvSolution relaxationFactors fields nu1 "
+                    "(the conicalHopper tutorial's 0.3; the 15° loop "
+                    "needs 0.2).  Mean η change: the range over the "
+                    "levels of the largest relative change of η in a "
+                    "step's last outer iteration, over the last 300 "
+                    "steps; above about 5e-3 the loop has not converged "
+                    "(docs/numerics.md \"Session 21\").", ""]
+
+
 def table(args=None):
     results = load()
     if not results:
@@ -459,29 +574,21 @@ def table(args=None):
              "(courant) with n cells across the orifice. "
              "`benchmarks/hopper_convergence.py run` makes every number; "
              "docs/numerics.md \"Session 17\" reads them.", "",
-             "**Every level here ran 8 outer iterations (or the count "
-             "given) with the viscosity not relaxed between them, and "
-             "where its mean η change is above 0.01 that loop circled "
-             "instead of converging** (docs/numerics.md \"Session 21\"). "
-             "With the viscosity relaxed by 0.3 and 32 iterations (the "
-             "conicalHopper tutorial's loop since session 21) the 30° "
-             "hopper gives 205.85 at n = 16 and Δt 0.025 (123.36 in the "
-             "first table), 204.17 at Δt 0.0125, and at n = 32 224.47 "
-             "(not steady; 144.06 in the first table), 227.84 with 64 "
-             "iterations and 226.56 at Δt 0.0125; the 45° one 136.08 "
-             "(135.92) at n = 16, whose loop had converged, and 211.54 and "
-             "210.77 at n = 32 and Δt 0.025 and 0.0125; the 60° one "
-             "195.57 at n = 32 (191.83), the flat cylinder 167.04; the 15° "
-             "one needs the viscosity relaxed by 0.2 (256.37 at n = 16 "
-             "with 64 iterations). A relaxed series is not run yet.", "",
-             "**Sessions 17 and 18's tables below (every table after the "
-             "first) are not converged flow rates.** They were run without "
+             "**Only the first table's loops converge.** It relaxes the "
+             "viscosity between 32 outer iterations, as the conicalHopper "
+             "tutorial has since session 21 (docs/numerics.md \"Session "
+             "21\" and \"Session 22\"). Every later table ran 8 outer "
+             "iterations (or the count given) without that relaxation, "
+             "and where its mean η change is above 0.01 that loop circled "
+             "instead of converging.", "",
+             "**Sessions 17 and 18's tables (every table after the "
+             "second) are not converged flow rates.** They were run without "
              "the time-derivative flux correction (`ddtFluxCorrection "
              "none`), whose face flux smooths the pressure by 1/A ≈ Δt/ρ: "
              "halving the largest time step (0.025, the presets') moves "
              "them by tens of per cent, more than the grid series' steps "
              "(\"The time step\" below; docs/numerics.md \"Session 18\"). "
-             "With the full correction (`full`, the first table; silomesh "
+             "With the full correction (`full`, the second table; silomesh "
              "writes it for every hopper since session 19) the 30° "
              "hopper moves by 1–7 % per halving at n = 16, but by −24 % "
              "at n = 32, the 45° one by 13–17 % and the 15° one by "
@@ -493,6 +600,7 @@ def table(args=None):
              "n = 32 the 30° one gives 144.1, 110.2, 125.5 and 81.9 at "
              "Δt 0.025, 0.0125, 0.00625 and 0.003125 (docs/numerics.md "
              "\"Session 20\").", ""]
+    lines += relaxed_lines(results)
     lines += full_lines(results)
     for cap in CAPS:
         lines += grid_lines(results, cap)
@@ -530,8 +638,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="hopper_convergence.py")
     ap.add_argument("mode", choices=("run", "table"))
     ap.add_argument("--only", default=None,
-                    help="comma-separated levels (%s, flat_min, "
-                    "flat_harmonic)" % ", ".join(LEVELS))
+                    help="comma-separated levels (%s)"
+                    % ", ".join(list(LEVELS) + list(RELAXED) + FLAT_GROUPS))
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--smoke", action="store_true",
                     help="tiny study in benchmarks/_work (see above)")
@@ -544,17 +652,20 @@ def main(argv=None):
 def smoke():
     """Point the study at a tiny one of its own (--smoke)."""
     global WORK, RESULTS, TABLE, ANGLES, GRID, FLAT, FLAT_DT, FIT_FROM
-    global END_TIME, SKIP
+    global END_TIME, SKIP, FLAT_RELAXED
     WORK = os.path.join(ROOT, "benchmarks", "_work",
                         "smoke_hopper_convergence")
     RESULTS = os.path.join(WORK, "results.json")
     TABLE = os.path.join(WORK, "hopper-table.md")
     os.makedirs(WORK, exist_ok=True)
     ANGLES, GRID, FLAT, FLAT_DT, FIT_FROM = (30,), (8, 12, 16), (8,), (), 8
+    FLAT_RELAXED = ((8, 0.3),)
     END_TIME, SKIP = 1.0, 0.5
     LEVELS.clear()
     LEVELS.update(("n%d" % n, (n, 8, "min", DT, "grid series", "none"))
                   for n in GRID)
+    RELAXED.clear()
+    RELAXED[relaxed_name(8, 0.3)] = (8, 2, 0.3, (30,))
 
 
 if __name__ == "__main__":

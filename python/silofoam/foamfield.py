@@ -6,7 +6,7 @@
 * ``read_owner``: the owner cell of every face (polyMesh/owner);
 * ``read_patch_values``: a field's values on one patch: its ``value``
   entry where the patch writes one, else (zeroGradient and the like) the
-  values of the cells next to the patch.
+  values of the cells next to the patch (noSlip: zero);
 
 The files must be ascii (``foamFormatConvert`` converts a binary case).
 """
@@ -98,27 +98,39 @@ def read_owner(case):
     return np.array(text[j + 1:k].split(), dtype=int)
 
 
-def read_patch_values(path, patch, face_cells, vector=False):
-    """Values of the field in file ``path`` on ``patch``: its ``value``
-    entry, or the cells next to it (``face_cells``) if it has none."""
-    with open(path) as f:
-        text = f.read()
+def _patch_block(text, patch):
+    """The text inside ``patch { ... }`` of the field's boundaryField, or
+    None if the field names no such patch."""
     i = text.index("boundaryField")
     m = re.search(r"\n\s*%s\s*\n\s*\{" % re.escape(patch), text[i:])
-    if m:
-        start = i + m.end()
-        depth, k = 1, start
-        while depth:
-            c = text[k]
-            depth += (c == "{") - (c == "}")
-            k += 1
-        block = text[start:k - 1]
+    if not m:
+        return None
+    start = i + m.end()
+    depth, k = 1, start
+    while depth:
+        c = text[k]
+        depth += (c == "{") - (c == "}")
+        k += 1
+    return text[start:k - 1]
+
+
+def read_patch_values(path, patch, face_cells, vector=False):
+    """Values of the field in file ``path`` on ``patch``: its ``value``
+    entry, zero on a noSlip patch (which writes none), or the cells next
+    to it (``face_cells``) if it has none."""
+    with open(path) as f:
+        text = f.read()
+    block = _patch_block(text, patch)
+    if block is not None:
         v = re.search(r"(?m)^\s*value\s", block)
         if v:
             vals = _parse_values(block[v.end():], vector)
             if len(vals) == 1 and len(face_cells) != 1:
                 vals = np.repeat(vals, len(face_cells), axis=0)
             return vals
+        if re.search(r"(?m)^\s*type\s+noSlip\s*;", block):
+            return np.zeros((len(face_cells), 3) if vector
+                            else len(face_cells))
     internal = _read_internal(path, vector)
     if len(internal) == 1:
         return np.repeat(internal, len(face_cells), axis=0)

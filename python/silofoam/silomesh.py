@@ -1184,6 +1184,18 @@ def run_mesh_commands(case, geo):
 #: HOPPER_ETA_RELAXATION, and converges in HOPPER_OUTER_ITERATIONS
 HOPPER_ETA_RELAXATION = 0.3
 HOPPER_OUTER_ITERATIONS = 32
+#: below this half-angle (degrees) the loop needs HOPPER_ETA_RELAXATION_STEEP
+#: (measured at 15 degrees, where 0.3 still circles; the angles between 15
+#: and 30 are not measured and get the stricter factor)
+HOPPER_STEEP_ANGLE = 30.0
+HOPPER_ETA_RELAXATION_STEEP = 0.2
+
+
+def hopper_eta_relaxation(angle):
+    """The weakest viscosity relaxation (the largest nu1 factor) under
+    which a conical hopper of this half-angle's loop converges."""
+    return HOPPER_ETA_RELAXATION_STEEP if angle < HOPPER_STEEP_ANGLE \
+        else HOPPER_ETA_RELAXATION
 
 
 def viscosity_relaxation(fv_solution):
@@ -1231,16 +1243,20 @@ def hopper_warnings(case, geo):
                                                 "fvSolution"))
     except (OSError, FoamDictError, AttributeError, TypeError, ValueError):
         pass
-    if eta is not None and eta > HOPPER_ETA_RELAXATION:
+    needed = hopper_eta_relaxation(geo.hopper["angle"])
+    if eta is not None and eta > needed:
         lines.append("grain viscosity relaxation %g between outer "
-                     "iterations on a conical hopper: its lagged viscosity "
-                     "then circles instead of converging, and the flow "
-                     "rate follows the loop (30 degrees, 16 cells, step "
-                     "0.025: Q_hat 123.4 not relaxed with 8 iterations, "
-                     "167.4 with 0.5 and 16, 205.9 with 0.3 and 32); set "
+                     "iterations on a %g-degree conical hopper: its lagged "
+                     "viscosity then circles instead of converging, and "
+                     "the flow rate follows the loop (30 degrees, 16 "
+                     "cells, step 0.025: Q_hat 123.4 not relaxed with 8 "
+                     "iterations, 167.4 with 0.5 and 16, 205.9 with 0.3 "
+                     "and 32; below %g degrees 0.3 still circles: 15 "
+                     "degrees 210.5 with 0.3, 255.0 with 0.2); set "
                      "'fields { nu1 %g; }' in fvSolution's "
                      "relaxationFactors (docs/numerics.md \"Session 21\")"
-                     % (eta, HOPPER_ETA_RELAXATION))
+                     % (eta, geo.hopper["angle"], HOPPER_STEEP_ANGLE,
+                        needed))
     outer = dict(solution_entries(geo.controls)).get("nOuterCorrectors", 1)
     if outer < HOPPER_OUTER_ITERATIONS:
         lines.append("%d outer iterations per step on a conical hopper: "

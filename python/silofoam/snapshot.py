@@ -1,6 +1,6 @@
 """Pictures of a silo run without ParaView (siloSnapshot).
 
-    siloSnapshot CASE [TIME] [--threshold U_STAG]
+    siloSnapshot CASE [TIME] [--threshold U_STAG] [--wall-depth DEPTH]
 
 TIME (default: the latest) is copied to CASE/snapshot/ and advanced by one
 step there with the grain model's writeFields on (casecopy.one_step; the
@@ -16,10 +16,13 @@ solver computes.  PNGs written into CASE:
 * ``snapshot_fluidity.png``: log10(g/g_loc), nonlocalFluidity only.
 
 On a conical hopper (siloDict hopperHalfAngle) it also classifies the
-flow from the speed next to the cone wall (cone_wall_flow): **mass flow**
-when at least MASS_FLOW_FRACTION of the grain cells on the cone wall move
-at no less than WALL_RATIO times the centreline speed at their height,
-**funnel flow** otherwise.
+flow from the speed near the cone wall (cone_wall_flow): **mass flow**
+when, on at least MASS_FLOW_FRACTION of the cone wall, the grains
+WALL_DEPTH inside the wall (along its normal) move at no less than
+WALL_RATIO times the centreline speed at that height, **funnel flow**
+otherwise.  The speed is interpolated there between the cell centres and
+the wall, so the criterion does not move with the mesh (the wall cells'
+own speed goes to zero with the cell size on a noSlip wall).
 
 Grain cells are those with alpha >= 0.5.  A structured mesh (uniform or
 graded blockMesh silo) is drawn cell by cell; any other mesh (the gmsh
@@ -43,36 +46,53 @@ __all__ = ["main", "stagnant_fraction", "write_foam_file", "cone_wall_flow"]
 
 #: default threshold of the stagnant zones, in sqrt(g d)
 STAGNANT_SPEED = 0.01
-#: the mass-flow criterion of cone_wall_flow: the wall cell's speed over
-#: the centreline speed at its height, and the share of the cone wall's
-#: grain cells that must reach it
+#: the mass-flow criterion of cone_wall_flow: the depth inside the cone
+#: wall (d, along its normal) where the speed is taken, its ratio to the
+#: centreline speed at that height, and the share of the cone wall that
+#: must reach the ratio
+WALL_DEPTH = 2.0
 WALL_RATIO = 0.1
 MASS_FLOW_FRACTION = 0.9
 
 
-def cone_wall_flow(C, speed, alpha, wall_cells, cone_height):
-    """Mass or funnel flow of a conical hopper: for each grain cell next to
-    the wall below the top of the cone, its speed over the speed of the
-    cell nearest the axis at the same height (within one cell, 1 d).
-    Returns dict(ratio_median, ratio_min, y_min (where the ratio is
-    least), fraction (of those cells at >= WALL_RATIO), kind)."""
+def cone_wall_flow(C, speed, alpha, wall_faces, wall_speed, angle,
+                   cone_height, depth=WALL_DEPTH):
+    """Mass or funnel flow of a conical hopper of half-angle ``angle``
+    (degrees): for each face of the wall below the top of the cone
+    (centres ``wall_faces``, speeds ``wall_speed``: zero on a noSlip
+    wall), the speed at ``depth`` inside the wall along its normal over
+    the speed on the axis at that height.  Both are interpolated
+    linearly in (r, y) between the cell centres and the wall faces; a
+    point in the air (alpha < 0.5 in its nearest cell) is not counted.
+    Returns dict(ratio_median, ratio_min, y_min (where the ratio is least),
+    fraction (of the counted faces at >= WALL_RATIO), kind)."""
+    from scipy.interpolate import LinearNDInterpolator, NearestNDInterpolator
     r = np.hypot(C[:, 0], C[:, 2])
-    rows = []
-    for cell in np.unique(wall_cells):
-        y = C[cell, 1]
-        if y > cone_height or alpha[cell] < 0.5:
-            continue
-        level = np.flatnonzero(np.abs(C[:, 1] - y) < 1.0)
-        axis = level[np.argmin(r[level])]
-        if speed[axis] > 0:
-            rows.append((y, speed[cell] / speed[axis]))
-    if not rows:
-        raise ValueError("no grain cells on the cone wall")
-    y, ratio = np.array(rows).T
+    rf = np.hypot(wall_faces[:, 0], wall_faces[:, 2])
+    yf = wall_faces[:, 1]
+    on_cone = yf <= cone_height
+    theta = np.radians(angle)
+    rt = rf[on_cone] - depth * np.cos(theta)
+    yt = yf[on_cone] + depth * np.sin(theta)
+    # the cells mirrored through the axis (the speed is even in r), so
+    # that r = 0 lies inside the interpolation's hull at every height
+    points = np.vstack([np.column_stack([r, C[:, 1]]),
+                        np.column_stack([-r, C[:, 1]]),
+                        np.column_stack([rf, yf])])
+    interp = LinearNDInterpolator(
+        points, np.concatenate([speed, speed, wall_speed]))
+    grain = NearestNDInterpolator(np.column_stack([r, C[:, 1]]),
+                                  alpha)(rt, yt) >= 0.5
+    at_depth = interp(rt, yt)
+    at_axis = interp(np.zeros(len(yt)), yt)
+    keep = grain & np.isfinite(at_depth) & (at_axis > 0)
+    if not keep.any():
+        raise ValueError("no grains %g d inside the cone wall" % depth)
+    ratio = at_depth[keep] / at_axis[keep]
     fraction = float(np.mean(ratio >= WALL_RATIO))
     return dict(ratio_median=float(np.median(ratio)),
-                ratio_min=float(ratio.min()), y_min=float(y[ratio.argmin()]),
-                fraction=fraction,
+                ratio_min=float(ratio.min()),
+                y_min=float(yt[keep][ratio.argmin()]), fraction=fraction,
                 kind="mass flow" if fraction >= MASS_FLOW_FRACTION
                 else "funnel flow")
 
@@ -203,11 +223,18 @@ def main(argv=None):
     ap.add_argument("--threshold", type=float, default=STAGNANT_SPEED,
                     help="stagnant below this |U|/sqrt(g d) (default %g)"
                     % STAGNANT_SPEED)
+    ap.add_argument("--wall-depth", type=float, default=WALL_DEPTH,
+                    help="conical hopper: classify the flow from the speed "
+                    "this far inside the cone wall, in d (default %g)"
+                    % WALL_DEPTH)
     args = ap.parse_args(argv)
     case = args.case
     if not args.threshold > 0:
         raise SystemExit("siloSnapshot: --threshold %g: must be > 0"
                          % args.threshold)
+    if not args.wall_depth > 0:
+        raise SystemExit("siloSnapshot: --wall-depth %g: must be > 0"
+                         % args.wall_depth)
     try:
         times = time_dirs(case)
         t0 = args.time if args.time is not None else latest_time(case)
@@ -283,15 +310,16 @@ def main(argv=None):
     print("largest |U|/sqrt(g d) %.3g, median I in the grains %.3g"
           % (speed[grain].max() if grain.any() else float("nan"),
              float(np.median(I[grain])) if grain.any() else float("nan")))
-    _print_cone_wall_flow(case, work, C, speed, alpha)
+    _print_cone_wall_flow(case, work, t, C / d, speed, alpha,
+                          args.wall_depth)
     for p in written + [foam]:
         print("wrote %s" % p)
     return 0
 
 
-def _print_cone_wall_flow(case, work, C, speed, alpha):
+def _print_cone_wall_flow(case, work, t, C, speed, alpha, depth):
     """The mass/funnel-flow line of a conical hopper (nothing otherwise)."""
-    from .foamfield import read_owner, read_patches
+    from .foamfield import read_owner, read_patch_values, read_patches
     from .silomesh import GeometryError, read_silo_dict
     try:
         geo = read_silo_dict(case)
@@ -300,12 +328,20 @@ def _print_cone_wall_flow(case, work, C, speed, alpha):
     if geo.hopper is None:
         return
     start, n = read_patches(work)["walls"]
-    res = cone_wall_flow(C, speed, alpha, read_owner(work)[start:start + n],
-                         geo.hopper["coneHeight"])
-    print("cone wall (half-angle %g): %.0f %% of its grain cells move at "
-          ">= %g of the centreline speed (median ratio %.3g, least %.3g at "
-          "y = %.1f d): %s (criterion: >= %.0f %%)"
-          % (geo.hopper["angle"], 100 * res["fraction"], WALL_RATIO,
+    cells = read_owner(work)[start:start + n]
+    d, g, _ = case_units(case)
+    faces = read_patch_values(_field(work, t, "C"), "walls", cells,
+                              vector=True)
+    wall_speed = np.linalg.norm(read_patch_values(
+        _field(work, t, "U"), "walls", cells, vector=True),
+        axis=1) / np.sqrt(g * d)
+    res = cone_wall_flow(C, speed, alpha, faces / d, wall_speed,
+                         geo.hopper["angle"], geo.hopper["coneHeight"] / d,
+                         depth)
+    print("cone wall (half-angle %g): on %.0f %% of it the grains %g d "
+          "inside move at >= %g of the centreline speed (median ratio "
+          "%.3g, least %.3g at y = %.1f d): %s (criterion: >= %.0f %%)"
+          % (geo.hopper["angle"], 100 * res["fraction"], depth, WALL_RATIO,
              res["ratio_median"], res["ratio_min"], res["y_min"],
              res["kind"], 100 * MASS_FLOW_FRACTION))
 

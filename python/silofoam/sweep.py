@@ -67,8 +67,8 @@ import time
 
 import numpy as np
 
-from .silomesh import (DDT_FLUX_CORRECTIONS, PRESETS, viscosity_relaxation,
-                       write_case_dicts)
+from .silomesh import (DDT_FLUX_CORRECTIONS, PRESETS, hopper_eta_relaxation,
+                       viscosity_relaxation, write_case_dicts)
 
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(
@@ -223,12 +223,18 @@ def make_case(case, tutorial, key, value, args):
         _set_patch(os.path.join(case, "0.orig", "U"), "walls",
                    "type coulombWall; mu_w %r; value uniform (0 0 0);"
                    % args.coulomb_wall)
-    if args.coulomb_wall is not None or args.eta_relaxation is not None:
+    eta = args.eta_relaxation
+    if eta is None and key == "hopperHalfAngle" and \
+            viscosity_relaxation(fv) > hopper_eta_relaxation(value):
+        # the tutorial's factor circles at this half-angle (silomesh)
+        eta = hopper_eta_relaxation(value)
+        print("%s: hopperHalfAngle %g: the viscosity relaxed by %g, which "
+              "its loop needs (the tutorial's %g circles)"
+              % (case, value, eta, viscosity_relaxation(fv)))
+    if args.coulomb_wall is not None or eta is not None:
         # relax(1) would tie the sliding wall cells to the previous outer
         # iterate (docs/numerics.md "Session 14"): no equation relaxation
-        set_relaxation(fv, viscosity_relaxation(fv)
-                       if args.eta_relaxation is None
-                       else args.eta_relaxation,
+        set_relaxation(fv, viscosity_relaxation(fv) if eta is None else eta,
                        equations=args.coulomb_wall is None)
     if args.flowing_start is not None:
         # the swept model files, switched on at t = T by case_script
@@ -463,7 +469,9 @@ def main(argv=None):
     ap.add_argument("--eta-relaxation", type=float, default=None,
                     metavar="W", help="the grain viscosity relaxed between "
                     "outer iterations by W (fvSolution relaxationFactors "
-                    "fields nu1; 1: not relaxed; default: the tutorial's)")
+                    "fields nu1; 1: not relaxed; default: the tutorial's, "
+                    "or for a hopper the factor its half-angle needs, 0.2 "
+                    "below 30 degrees)")
     ap.add_argument("--end-time", type=float, default=END_TIME)
     ap.add_argument("--skip", type=float, default=None, metavar="T",
                     help="fit the flow rate over t >= T (default 8, or "

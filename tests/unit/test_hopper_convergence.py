@@ -167,3 +167,44 @@ def test_flux_correction_levels_and_table(tmp_path, monkeypatch):
         "+25.0 % | 0.200 … 0.200 |" in text, text
     # the full levels stay out of the tables without the correction
     assert text.count("| 30° | harmonic | 16 |") == 0
+
+
+def test_relaxed_levels_and_table(tmp_path, monkeypatch):
+    """Session 22's levels relax the viscosity between 32 outer
+    iterations (15° also by 0.2); the relaxed flat cylinder writes the
+    same loop; the table gives each angle and factor per n, the change
+    per refinement and the first-order limit of three levels."""
+    from silofoam import foamdict, silomesh
+    argv = hc.relaxed_argv("relaxed_n48")
+    assert argv[argv.index("--eta-relaxation") + 1] == "0.3"
+    assert argv[argv.index("--outer-iterations") + 1] == "32"
+    assert argv[argv.index("--orifice-cells") + 1] == "48"
+    assert argv[argv.index("--ddt-flux-correction") + 1] == "full"
+    assert argv[argv.index("--eta-max-cap") + 1] == "harmonic"
+    assert argv[argv.index("--values") + 1] == "30,45"
+    argv = hc.relaxed_argv("relaxed0.2_n32")
+    assert argv[argv.index("--eta-relaxation") + 1] == "0.2"
+    assert argv[argv.index("--values") + 1] == "15"
+    case = str(tmp_path / "flat")
+    hc.make_flat(case, 16, "harmonic", None, 32, 0.3)
+    silomesh.write_case_dicts(case)
+    fv = foamdict.read(os.path.join(case, "system", "fvSolution"))
+    assert fv["relaxationFactors"]["fields"]["nu1"] == 0.3
+    assert foamdict.read(os.path.join(
+        case, "system", "siloDict"))["nOuterCorrectors"] == 32
+    # Q = 240 - 320/n: first order exactly, Q0 = 240
+    q = {n: 240.0 - 320.0 / n for n in (16, 32, 48)}
+    results = {"relaxed_n16": {"30": _case(q[16])},
+               "relaxed_n32": {"30": _case(q[32])},
+               "relaxed_n48": {"30": _case(q[48])},
+               "relaxed0.2_n16": {"15": _case(250.0)},
+               "flat": {"relaxed_n16": _case(157.0)}}
+    text = table_of(results, tmp_path, monkeypatch)
+    row = [l for l in text.splitlines() if l.startswith("| 30° | 0.3 | ")]
+    assert row == ["| 30° | 0.3 | 220.00 | 230.00 | 233.33 | +4.5 % | "
+                   "+1.4 % | 240.0 ± 0.0 | 2.0e-01 … 2.0e-01 |"], text
+    assert "| 15° | 0.2 | 250.00 |  |  |  |  |  | 2.0e-01 … 2.0e-01 |" in text
+    assert "| flat (blockMesh, expansion 1.3) | 0.3 | 157.00 |" in text
+    # the relaxed table comes first
+    assert text.index("## The relaxed loop") < text.index(
+        "## The outer loop")

@@ -99,6 +99,12 @@ def test_foamfield_compact_list_and_patches(tmp_path):
         pytest.approx([5, 6])
     assert foamfield.read_patch_values(str(path), "outlet", [3, 1]) == \
         pytest.approx([4, 2])
+    # a noSlip wall writes no value: zero, not the cells next to it
+    path.write_text(FIELD.replace("4{1800}", "4(1 2 3 4)").replace(
+        "calculated;\n        value           nonuniform List<scalar> "
+        "2(5 6);", "noSlip;"))
+    assert foamfield.read_patch_values(str(path), "walls", [0, 1]) == \
+        pytest.approx([0, 0])
     path.write_text(FIELD)
     assert foamfield.read_internal_scalar(str(path)) == \
         pytest.approx([1800] * 4)
@@ -112,27 +118,55 @@ def test_stagnant_fraction():
         pytest.approx(3.0 / 5.0)
 
 
-@pytest.mark.parametrize("wall_share, fraction, kind", [
-    (1.0, 1.0, "mass flow"),          # plug flow: the wall moves as the axis
-    (0.05, 0.0, "funnel flow"),       # a stagnant band along the wall
-    (None, 0.5, "funnel flow"),       # moving below y = 5 only
-])
-def test_cone_wall_flow(wall_share, fraction, kind):
-    """Mass or funnel flow from the speed next to the cone wall: cells on
-    the axis (r = 0.5) and on the wall (r = 5) at y = 0.5 ... 9.5, the
-    cone 10 d high; a wall cell above the cone is not counted."""
-    y = np.arange(0.5, 10.5, 1.0)
-    C = np.array([(0.5, h, 0.0) for h in y] + [(5.0, h, 0.0) for h in y]
-                 + [(5.0, 11.0, 0.0)])
-    axis = np.ones(len(y))
-    if wall_share is None:
-        wall = np.where(y < 5, 0.5, 0.01)
-    else:
-        wall = wall_share * axis
-    speed = np.concatenate([axis, wall, [0.0]])
-    alpha = np.ones(len(C))
-    wall_cells = np.arange(len(y), len(C))
-    res = snapshot.cone_wall_flow(C, speed, alpha, wall_cells, 10.0)
-    assert res["fraction"] == pytest.approx(fraction)
+def _cone(n_radial, band, angle=30.0, r0=40.0, height=20.0, rows=None):
+    """Cell centres, grain fraction and speed of a cone wall r = R(y) =
+    r0 + y tan(angle) on a structured (r, y) grid of n_radial cells
+    across R(y), with the wall's faces (speed 0, noSlip).  The speed is
+    min(1, (distance from the wall)/band): linear in (r, y) near the wall,
+    1 at the axis.  The top two rows are air."""
+    t = np.radians(angle)
+    rows = rows or n_radial // 2
+    dy = height / rows
+    cells, faces = [], []
+    for j in range(rows + 2):
+        y = (j + 0.5) * dy
+        R = r0 + y * np.tan(t)
+        cells += [((i + 0.5) / n_radial * R, y, 0.0) for i in range(n_radial)]
+        faces.append((R, y, 0.0))
+    C, Cf = np.array(cells), np.array(faces)
+    R = r0 + C[:, 1] * np.tan(t)
+    speed = np.minimum(1.0, (R - C[:, 0]) * np.cos(t) / band)
+    alpha = np.where(C[:, 1] < height, 1.0, 0.0)
+    return C, alpha, speed, Cf
+
+
+@pytest.mark.parametrize("band, kind", [(10.0, "mass flow"),
+                                        (30.0, "funnel flow")])
+@pytest.mark.parametrize("n_radial", [20, 40])
+def test_cone_wall_flow(band, kind, n_radial):
+    """The speed WALL_DEPTH inside the cone wall over the axis speed: a
+    shear layer of width band at the noSlip wall gives WALL_DEPTH/band at
+    every height, on a coarse and a fine grid alike (the interpolation is
+    exact for a field linear near the wall), where the wall cells' own
+    speeds differ by the grid's factor of 2; the air rows are not
+    counted."""
+    C, alpha, speed, Cf = _cone(n_radial, band)
+    res = snapshot.cone_wall_flow(C, speed, alpha, Cf, np.zeros(len(Cf)),
+                                  30.0, 30.0)
+    want = snapshot.WALL_DEPTH / band
+    assert res["ratio_median"] == pytest.approx(want, rel=1e-9)
+    assert res["ratio_min"] == pytest.approx(want, rel=1e-9)
     assert res["kind"] == kind
-    assert res["ratio_min"] == pytest.approx(min(wall))
+    assert res["fraction"] == (1.0 if kind == "mass flow" else 0.0)
+
+
+def test_cone_wall_flow_part_of_the_wall():
+    """Funnel flow when the shear layer of the upper half of the cone
+    wall is 20 times slower; the least ratio is in the upper half."""
+    C, alpha, speed, Cf = _cone(20, 10.0)
+    speed = np.where((C[:, 1] > 10.0) & (speed < 1), 0.05 * speed, speed)
+    res = snapshot.cone_wall_flow(C, speed, alpha, Cf, np.zeros(len(Cf)),
+                                  30.0, 30.0)
+    assert 0.3 < res["fraction"] < 0.7
+    assert res["kind"] == "funnel flow"
+    assert res["y_min"] > 10.0

@@ -363,21 +363,30 @@ def test_scheme_files(case_dir, lines, scheme, n_outer):
     assert gp["dilatancy"] == {"type": "none"}
 
 
-@pytest.mark.parametrize("cap,outer,eta,cells,warned", [
-    ("harmonic", 32, None, None, ["16 cells across the orifice of a conical"]),
-    ("harmonic", 32, None, 32, []),
-    ("min", 32, None, 32, ["etaMaxCap min on a conical hopper"]),
-    ("harmonic", 8, None, 32, ["8 outer iterations per step on a conical"]),
-    ("harmonic", 32, 1, 32, ["grain viscosity relaxation 1 between outer"]),
-    ("harmonic", 32, 0.5, 32, ["grain viscosity relaxation 0.5 between"]),
+@pytest.mark.parametrize("cap,outer,eta,cells,angle,warned", [
+    ("harmonic", 32, None, None, 30,
+     ["16 cells across the orifice of a conical"]),
+    ("harmonic", 32, None, 32, 30, []),
+    ("min", 32, None, 32, 30, ["etaMaxCap min on a conical hopper"]),
+    ("harmonic", 8, None, 32, 30,
+     ["8 outer iterations per step on a conical"]),
+    ("harmonic", 32, 1, 32, 30,
+     ["grain viscosity relaxation 1 between outer"]),
+    ("harmonic", 32, 0.5, 32, 30,
+     ["grain viscosity relaxation 0.5 between"]),
+    # below 30 degrees the loop needs 0.2 (15 degrees circles with 0.3)
+    ("harmonic", 32, None, 32, 15,
+     ["grain viscosity relaxation 0.3 between outer iterations on a "
+      "15-degree"]),
+    ("harmonic", 32, 0.2, 32, 15, []),
 ])
-def test_hopper_warnings(case_dir, cap, outer, eta, cells, warned):
+def test_hopper_warnings(case_dir, cap, outer, eta, cells, angle, warned):
     """silomesh warns a conical hopper of the eta cap, the viscosity
     relaxation and the outer iterations that make its flow rate depend on
     the loop, and of fewer than 32 cells across the orifice, where the
     face flux's smoothing can choose its state (the tutorial's 16 cells;
     with 32, its harmonic cap, nu1 0.3 and 32 iterations get only the
-    time-step and grid note)."""
+    time-step and grid note; a 15-degree hopper needs nu1 0.2)."""
     import os
     import shutil
     from conftest import ROOT
@@ -395,7 +404,10 @@ def test_hopper_warnings(case_dir, cap, outer, eta, cells, warned):
     if cells is not None:
         with open(os.path.join(case_dir, "system", "siloDict"), "a") as f:
             f.write("orificeCells %d;\n" % cells)
+    sweep._edit(os.path.join(case_dir, "system", "siloDict"),
+                "hopperHalfAngle", str(angle))
     geo = silomesh.read_silo_dict(case_dir)
+    assert geo.hopper["angle"] == angle
     assert geo.graded["orificeCells"] == (cells or 16)
     lines = silomesh.hopper_warnings(case_dir, geo)
     assert lines[-1].startswith("conical hopper flow rates are not "

@@ -208,6 +208,30 @@ def test_eta_relaxation_option(tmp_path, capsys):
     assert not os.path.exists(str(tmp_path / "bad"))
 
 
+def test_hopper_sweep_relaxes_a_steep_cone_by_what_it_needs(tmp_path,
+                                                             capsys):
+    """Without --eta-relaxation a hopper sweep relaxes each case's
+    viscosity by what its half-angle needs: the tutorial's 0.3 from 30
+    degrees, 0.2 below (silomesh.hopper_eta_relaxation; 15 degrees
+    circles with 0.3), and says so; an explicit W holds at every angle."""
+    def nu1(top, angle):
+        return read(os.path.join(top, "hopperHalfAngle_%g" % angle, "system",
+                                 "fvSolution"))["relaxationFactors"][
+                                     "fields"]["nu1"]
+    top = str(tmp_path / "default")
+    assert sweep.main(["hopper", "--values", "15,30", "--preset", "fast",
+                       "--emit-slurm", "--dir", top]) == 0
+    assert (nu1(top, 15), nu1(top, 30)) == (0.2, 0.3)
+    out = capsys.readouterr().out
+    assert "hopperHalfAngle 15: the viscosity relaxed by 0.2" in out
+    assert "hopperHalfAngle 30:" not in out
+    top = str(tmp_path / "given")
+    assert sweep.main(["hopper", "--values", "15,30", "--preset", "fast",
+                       "--eta-relaxation", "0.3", "--emit-slurm", "--dir",
+                       top]) == 0
+    assert (nu1(top, 15), nu1(top, 30)) == (0.3, 0.3)
+
+
 def test_eta_max_cap_option(tmp_path):
     """--eta-max-cap harmonic: muICoeffs etaMaxCap harmonic beside etaMax,
     in a folder suffixed _capharmonic."""

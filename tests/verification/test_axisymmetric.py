@@ -437,7 +437,7 @@ STRUCTURED_START_Q = {30: 54.709, 60: 76.532}
 
 
 @pytest.mark.parametrize("angle", [30, 60])
-def test_structured_hopper_passes_the_start(case_dir, angle):
+def test_structured_hopper_passes_the_start(case_dir, angle, capsys):
     """The structured hopper at the accurate preset (40 cells across D, 8
     outer iterations), t = 0 ... 1 from rest: the run ends at t = 1 with
     alpha in [0, 1] to 1e-4 (measured 1.1e-5 and 2.0e-5 above 1 at 30 and
@@ -461,3 +461,13 @@ def test_structured_hopper_passes_the_start(case_dir, angle):
     assert alpha.min() >= -1e-4 and alpha.max() <= 1 + 1e-4
     assert res["mass_balance_rel_error"] < 1e-6
     assert res["Q_hat"] == pytest.approx(STRUCTURED_START_Q[angle], rel=0.01)
+    # siloSnapshot classifies the cone's flow on the real wedge (its wall
+    # faces, the noSlip wall's zero speed); a depth of 0 is refused
+    from silofoam import snapshot
+    with pytest.raises(SystemExit, match="--wall-depth 0: must be > 0"):
+        snapshot.main([case, "--wall-depth", "0"])
+    snapshot.main([case])
+    line = [l for l in capsys.readouterr().out.splitlines()
+            if l.startswith("cone wall (half-angle %g): on " % angle)]
+    assert len(line) == 1 and ("mass flow" in line[0]
+                               or "funnel flow" in line[0]), line
