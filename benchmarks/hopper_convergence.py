@@ -18,8 +18,8 @@ at n = 40 (min), which put the hopper on another state (docs/numerics.md
 min at n = 16, which moves the hopper's flow rate by tens of per cent
 ("Session 18").  RELAXED: session 22's series with the viscosity relaxed
 between 32 outer iterations (the conicalHopper tutorial's loop since
-session 21), n = 16, 32, 48 (48 at 30 and 45 degrees only), the 15-degree
-hopper also relaxed by 0.2, which its loop needs.  FLAT: the
+session 21), n = 16, 32, 48 (15 degrees at 48 only relaxed by 0.2, which
+its loop needs, as at every n).  FLAT: the
 flat-bottomed cylinder of the same size (a
 blockMesh wedge, the graded entries with expansion ratio 1.3, as the
 presets' margins do not fit D_s = 60 d), which a 60-degree hopper should
@@ -92,20 +92,25 @@ FULL = ((16, DT), (16, 0.00625), (32, DT), (32, 0.0125))
 #: flux correction, the presets' step
 RELAXED = {}
 #: the flat cylinder's relaxed levels: (n, relaxation factor)
-FLAT_RELAXED = ((16, 0.3), (32, 0.3))
+FLAT_RELAXED = ((16, 0.3), (32, 0.3), (48, 0.3))
 
 
-def relaxed_name(n, factor):
+def relaxed_name(n, factor, outer=32):
     """The level (and flat case) name of the loop relaxed by factor."""
-    return "relaxed%s_n%d" % ("" if factor == 0.3 else "%g" % factor, n)
+    return "relaxed%s_n%d%s" % ("" if factor == 0.3 else "%g" % factor, n,
+                                "" if outer == 32 else "_outer%d" % outer)
 
 
 def _relaxed_levels():
     RELAXED.clear()
-    for n, angles in ((16, ANGLES), (32, ANGLES), (48, (30, 45))):
+    for n, angles in ((16, ANGLES), (32, ANGLES), (48, (30, 45, 60))):
         RELAXED[relaxed_name(n, 0.3)] = (n, 32, 0.3, angles)
-    for n in (16, 32):
+    for n in (16, 32, 48):
         RELAXED[relaxed_name(n, 0.2)] = (n, 32, 0.2, (15,))
+    # the loop's check: 64 iterations
+    for n in (16, 32, 48):
+        RELAXED[relaxed_name(n, 0.3, 64)] = (n, 64, 0.3, (30,))
+    RELAXED[relaxed_name(16, 0.2, 64)] = (16, 64, 0.2, (15,))
 
 
 def _levels():
@@ -504,58 +509,78 @@ def full_lines(results):
                     "the step; docs/numerics.md \"Session 19\").", ""]
 
 
+#: a loop whose mean last-iteration eta change is above this has not
+#: converged (session 21, 30 degrees at n = 16: 1.7e-3 and below agree
+#: within 0.8 %, 6.3e-3 is 4.7 % off)
+LOOP_TOLERANCE = 5e-3
+
+
+def pair_limit(coarse, fine):
+    """The limit of Q_hat from two levels [(n, Q)], extrapolated with
+    order 2 and order 1: (Q0 order 2, Q0 order 1)."""
+    (n1, q1), (n2, q2) = coarse, fine
+    return tuple(q2 + (q2 - q1) / ((n2 / n1) ** p - 1) for p in (2, 1))
+
+
 def relaxed_lines(results):
     """Session 22's table: Q_hat of each angle and relaxation factor at
-    each n of the relaxed levels, the change per refinement, a first-order
-    limit from three levels, the mean eta change and the flat cylinder."""
+    each n of the relaxed levels, the change per refinement, the limit
+    extrapolated from the two finest levels, the mean eta change and the
+    flat cylinder."""
     grid = sorted({n for n, _, _, _ in RELAXED.values()})
+    loops = sorted({(f, o) for _, o, f, _ in RELAXED.values()},
+                   key=lambda fo: (-fo[0], fo[1]))
     rows = []
     for angle in ANGLES:
-        for factor in sorted({f for _, _, f, _ in RELAXED.values()},
-                             reverse=True):
-            got = [results.get(relaxed_name(n, factor), {}).get(str(angle))
-                   for n in grid]
+        for factor, outer in loops:
+            got = [results.get(relaxed_name(n, factor, outer), {}).get(
+                str(angle)) for n in grid]
             if any(got):
-                rows.append(("%d°" % angle, factor, got))
+                rows.append(("%d°" % angle, factor, outer, got))
     flat = results.get("flat", {})
     got = [flat.get(relaxed_name(n, 0.3)) for n in grid]
     if any(got):
-        rows.append(("flat (blockMesh, expansion 1.3)", 0.3, got))
+        rows.append(("flat (blockMesh, expansion 1.3)", 0.3, 32, got))
     if not rows:
         return []
     head = ["n = %d" % n for n in grid]
     head += ["n %d → %d" % nn for nn in zip(grid, grid[1:])]
-    head += ["Q₀ (first order, three levels)", "mean η change"]
-    outer = "/".join(str(o) for o in sorted({o for _, o, _, _ in
-                                              RELAXED.values()}))
+    head += ["Q₀ from n = %d, %d (order 2 … 1)" % tuple(grid[-2:]),
+             "mean η change"]
     lines = ["## The relaxed loop (session 22): the viscosity relaxed by W "
-             "between %s outer iterations, harmonic cap, the full flux "
-             "correction, Δt %g" % (outer, DT), "",
-             "| θ | W | " + " | ".join(head) + " |",
-             "|---" * (len(head) + 2) + "|"]
-    for first, factor, got in rows:
-        cells = ["%.2f%s" % (r["Q_hat"], "" if r["steady"] else " †")
-                 if r else "" for r in got]
+             "between the outer iterations, harmonic cap, the full flux "
+             "correction, Δt %g" % DT, "",
+             "| θ | W | outer iterations | " + " | ".join(head) + " |",
+             "|---" * (len(head) + 3) + "|"]
+    for first, factor, outer, got in rows:
+        cells = ["%.2f%s%s" % (r["Q_hat"], "" if r["steady"] else " †",
+                               " ‡" if r["eta_change"] > LOOP_TOLERANCE
+                               else "") if r else "" for r in got]
         for a, b in zip(got, got[1:]):
             cells.append("%+.1f %%" % (100 * (b["Q_hat"] - a["Q_hat"])
                                        / a["Q_hat"]) if a and b else "")
-        levels = [(n, r["Q_hat"]) for n, r in zip(grid, got) if r]
-        if len(levels) == 3:
-            Q0, dQ0, _, _, _ = fit(levels)
-            cells.append("%.1f ± %.1f" % (Q0, dQ0))
+        if got[-2] and got[-1] and max(
+                r["eta_change"] for r in got[-2:]) <= LOOP_TOLERANCE:
+            cells.append("%.1f … %.1f" % pair_limit(
+                (grid[-2], got[-2]["Q_hat"]), (grid[-1], got[-1]["Q_hat"])))
         else:
             cells.append("")
         etas = [r["eta_change"] for r in got if r]
         cells.append("%.1e … %.1e" % (min(etas), max(etas)))
-        lines.append("| %s | %g | " % (first, factor) + " | ".join(cells)
-                     + " |")
+        lines.append("| %s | %g | %d | " % (first, factor, outer)
+                     + " | ".join(cells) + " |")
     return lines + ["", "W: the fvSolution relaxationFactors fields nu1 "
-                    "(the conicalHopper tutorial's 0.3; the 15° loop "
-                    "needs 0.2).  Mean η change: the range over the "
-                    "levels of the largest relative change of η in a "
-                    "step's last outer iteration, over the last 300 "
-                    "steps; above about 5e-3 the loop has not converged "
-                    "(docs/numerics.md \"Session 21\").", ""]
+                    "(the conicalHopper tutorial's 0.3; below 30° "
+                    "silomesh and the sweep take 0.2).  Mean η change: the "
+                    "range over the levels of the largest relative change "
+                    "of η in a step's last outer iteration, over the last "
+                    "300 steps; ‡: above %g, the loop has not converged "
+                    "(docs/numerics.md \"Session 21\"), and the value is "
+                    "the loop's.  Q₀: Richardson's limit from the two "
+                    "finest levels with order 2 and order 1, an estimate "
+                    "of the grid's error, not a bound (where the n = 16 "
+                    "level sits on another branch, a three-level fit has "
+                    "no meaning)." % LOOP_TOLERANCE, ""]
 
 
 def table(args=None):
@@ -665,7 +690,7 @@ def smoke():
     LEVELS.update(("n%d" % n, (n, 8, "min", DT, "grid series", "none"))
                   for n in GRID)
     RELAXED.clear()
-    RELAXED[relaxed_name(8, 0.3)] = (8, 2, 0.3, (30,))
+    RELAXED[relaxed_name(8, 0.3, 2)] = (8, 2, 0.3, (30,))
 
 
 if __name__ == "__main__":

@@ -1276,17 +1276,16 @@ def hopper_warnings(case, geo):
                      "(docs/numerics.md \"Session 20\")"
                      % (cells, HOPPER_SMOOTHING_CELLS))
     lines.append("conical hopper flow rates are not converged: with the "
-                 "viscosity relaxed by 0.3 and 32 outer iterations (the "
-                 "tutorial's loop) and the full flux correction silomesh "
-                 "writes for hoppers, the 30-degree hopper (harmonic cap, "
-                 "16 cells across the orifice) gives Q_hat 205.9 and 204.2 "
-                 "with the largest step 0.025 and 0.0125, and with 32 "
-                 "cells 224.5 ... 227.8 (+10.7 %), but the 45-degree one "
-                 "136.1 and 117.6 (with 32 cells 211.5 and 210.8); at 15 "
-                 "degrees the loop needs nu1 0.2 and 64 iterations (256.4; "
-                 "0.3 still circles: 210.5 with 32, 219.2 with 64); compare "
-                 "cases at one mesh "
-                 "and one time step only (docs/numerics.md \"Session 21\", "
+                 "viscosity relaxed (0.3; 0.2 below 30 degrees) between 32 "
+                 "outer iterations and the full flux correction, the "
+                 "45-degree hopper (harmonic cap) gives Q_hat 211.5 and "
+                 "221.7 with 32 and 48 cells across the orifice (+4.8 %), "
+                 "the 60-degree one 195.6 and 209.3 (+7.0 %), the 30-degree "
+                 "one 224.5 and 229.6 (its loop at the edge of converging); "
+                 "with 16 cells the 45- and 60-degree ones sit on other "
+                 "branches (136.1, 21.4), and a 15-degree hopper's loop "
+                 "converges with 16 cells only; compare cases at one mesh "
+                 "and one time step only (docs/numerics.md \"Session 22\", "
                  "docs/hopper-table.md)")
     return lines
 

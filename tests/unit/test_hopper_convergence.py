@@ -181,7 +181,10 @@ def test_relaxed_levels_and_table(tmp_path, monkeypatch):
     assert argv[argv.index("--orifice-cells") + 1] == "48"
     assert argv[argv.index("--ddt-flux-correction") + 1] == "full"
     assert argv[argv.index("--eta-max-cap") + 1] == "harmonic"
-    assert argv[argv.index("--values") + 1] == "30,45"
+    assert argv[argv.index("--values") + 1] == "30,45,60"
+    argv = hc.relaxed_argv("relaxed_n48_outer64")
+    assert argv[argv.index("--outer-iterations") + 1] == "64"
+    assert argv[argv.index("--values") + 1] == "30"
     argv = hc.relaxed_argv("relaxed0.2_n32")
     assert argv[argv.index("--eta-relaxation") + 1] == "0.2"
     assert argv[argv.index("--values") + 1] == "15"
@@ -192,19 +195,30 @@ def test_relaxed_levels_and_table(tmp_path, monkeypatch):
     assert fv["relaxationFactors"]["fields"]["nu1"] == 0.3
     assert foamdict.read(os.path.join(
         case, "system", "siloDict"))["nOuterCorrectors"] == 32
-    # Q = 240 - 320/n: first order exactly, Q0 = 240
+    # Q = 240 - 320/n: first order exactly, so the pair n = 32, 48 gives
+    # 240 with order 1 and 233.33 + 3.33/1.25 = 236 with order 2
     q = {n: 240.0 - 320.0 / n for n in (16, 32, 48)}
-    results = {"relaxed_n16": {"30": _case(q[16])},
-               "relaxed_n32": {"30": _case(q[32])},
-               "relaxed_n48": {"30": _case(q[48])},
+
+    def converged(v):
+        return dict(_case(v), eta_change=1e-3)
+    results = {"relaxed_n16": {"30": converged(q[16]), "45": _case(100.0)},
+               "relaxed_n32": {"30": converged(q[32]), "45": _case(110.0)},
+               "relaxed_n48": {"30": converged(q[48]), "45": _case(120.0)},
                "relaxed0.2_n16": {"15": _case(250.0)},
+               "relaxed_n32_outer64": {"30": converged(231.0)},
                "flat": {"relaxed_n16": _case(157.0)}}
     text = table_of(results, tmp_path, monkeypatch)
-    row = [l for l in text.splitlines() if l.startswith("| 30° | 0.3 | ")]
-    assert row == ["| 30° | 0.3 | 220.00 | 230.00 | 233.33 | +4.5 % | "
-                   "+1.4 % | 240.0 ± 0.0 | 2.0e-01 … 2.0e-01 |"], text
-    assert "| 15° | 0.2 | 250.00 |  |  |  |  |  | 2.0e-01 … 2.0e-01 |" in text
-    assert "| flat (blockMesh, expansion 1.3) | 0.3 | 157.00 |" in text
+    row = [l for l in text.splitlines() if l.startswith("| 30° | 0.3 | 32 |")]
+    assert row == ["| 30° | 0.3 | 32 | 220.00 | 230.00 | 233.33 | +4.5 % | "
+                   "+1.4 % | 236.0 … 240.0 | 1.0e-03 … 1.0e-03 |"], text
+    # an unconverged loop (eta change 0.2) is marked and not extrapolated
+    assert "| 45° | 0.3 | 32 | 100.00 ‡ | 110.00 ‡ | 120.00 ‡ | +10.0 % | " \
+        "+9.1 % |  | 2.0e-01 … 2.0e-01 |" in text, text
+    assert "| 15° | 0.2 | 32 | 250.00 ‡ |  |  |  |  |  | 2.0e-01 … 2.0e-01 |" \
+        in text
+    assert "| flat (blockMesh, expansion 1.3) | 0.3 | 32 | 157.00 ‡ |" in text
+    # the loop's check with 64 iterations: its own row
+    assert "| 30° | 0.3 | 64 |  | 231.00 |  |" in text, text
     # the relaxed table comes first
     assert text.index("## The relaxed loop") < text.index(
         "## The outer loop")
