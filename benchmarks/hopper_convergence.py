@@ -599,13 +599,13 @@ def table(args=None):
              "(courant) with n cells across the orifice. "
              "`benchmarks/hopper_convergence.py run` makes every number; "
              "docs/numerics.md \"Session 17\" reads them.", "",
-             "**Only the first table's loops converge.** It relaxes the "
-             "viscosity between 32 outer iterations, as the conicalHopper "
-             "tutorial has since session 21 (docs/numerics.md \"Session "
-             "21\" and \"Session 22\"). Every later table ran 8 outer "
-             "iterations (or the count given) without that relaxation, "
-             "and where its mean η change is above 0.01 that loop circled "
-             "instead of converging.", "",
+             "**Only the first table's loops converge, where it does not "
+             "mark them ‡.** It relaxes the viscosity between the outer "
+             "iterations, as the conicalHopper tutorial has since session "
+             "21 (docs/numerics.md \"Session 21\" and \"Session 22\"). "
+             "Every later table ran 8 outer iterations (or the count "
+             "given) without that relaxation, and where its mean η change "
+             "is above 0.01 that loop circled instead of converging.", "",
              "**Sessions 17 and 18's tables (every table after the "
              "second) are not converged flow rates.** They were run without "
              "the time-derivative flux correction (`ddtFluxCorrection "

@@ -1281,7 +1281,7 @@ def hopper_warnings(case, geo):
                  "45-degree hopper (harmonic cap) gives Q_hat 211.5 and "
                  "221.7 with 32 and 48 cells across the orifice (+4.8 %), "
                  "the 60-degree one 195.6 and 209.3 (+7.0 %), the 30-degree "
-                 "one 224.5 and 229.6 (its loop at the edge of converging); "
+                 "one 227.8 and 232.7 with 64 iterations (+2.1 %); "
                  "with 16 cells the 45- and 60-degree ones sit on other "
                  "branches (136.1, 21.4), and a 15-degree hopper's loop "
                  "converges with 16 cells only; compare cases at one mesh "
