@@ -91,8 +91,10 @@ FULL = ((16, DT), (16, 0.00625), (32, DT), (32, 0.0125))
 #: the viscosity's relaxation factor, half-angles); harmonic cap, the full
 #: flux correction, the presets' step
 RELAXED = {}
-#: the flat cylinder's relaxed levels: (n, relaxation factor)
+#: the flat cylinder's relaxed levels: (n, relaxation factor), and their
+#: outer iterations
 FLAT_RELAXED = ((16, 0.3), (32, 0.3), (48, 0.3))
+FLAT_RELAXED_OUTER = 32
 
 
 def relaxed_name(n, factor, outer=32):
@@ -263,7 +265,7 @@ def run_flat(cap_n_dt):
         return case, 0.0
     shutil.rmtree(case, ignore_errors=True)
     if cap == "relaxed":
-        make_flat(case, n, "harmonic", None, 32, dt)
+        make_flat(case, n, "harmonic", None, FLAT_RELAXED_OUTER, dt)
     else:
         make_flat(case, n, cap, dt)
     sweep._edit(os.path.join(case, "system", "controlDict"), "endTime",
@@ -540,13 +542,16 @@ def relaxed_lines(results):
     flat = results.get("flat", {})
     got = [flat.get(relaxed_name(n, 0.3)) for n in grid]
     if any(got):
-        rows.append(("flat (blockMesh, expansion 1.3)", 0.3, 32, got))
+        rows.append(("flat (blockMesh, expansion 1.3)", 0.3,
+                     FLAT_RELAXED_OUTER, got))
     if not rows:
         return []
     head = ["n = %d" % n for n in grid]
     head += ["n %d → %d" % nn for nn in zip(grid, grid[1:])]
-    head += ["Q₀ from n = %d, %d (order 2 … 1)" % tuple(grid[-2:]),
-             "mean η change"]
+    pair = len(grid) >= 2
+    if pair:
+        head.append("Q₀ from n = %d, %d (order 2 … 1)" % tuple(grid[-2:]))
+    head.append("mean η change")
     lines = ["## The relaxed loop (session 22): the viscosity relaxed by W "
              "between the outer iterations, harmonic cap, the full flux "
              "correction, Δt %g" % DT, "",
@@ -559,11 +564,11 @@ def relaxed_lines(results):
         for a, b in zip(got, got[1:]):
             cells.append("%+.1f %%" % (100 * (b["Q_hat"] - a["Q_hat"])
                                        / a["Q_hat"]) if a and b else "")
-        if got[-2] and got[-1] and max(
+        if pair and got[-2] and got[-1] and max(
                 r["eta_change"] for r in got[-2:]) <= LOOP_TOLERANCE:
             cells.append("%.1f … %.1f" % pair_limit(
                 (grid[-2], got[-2]["Q_hat"]), (grid[-1], got[-1]["Q_hat"])))
-        else:
+        elif pair:
             cells.append("")
         etas = [r["eta_change"] for r in got if r]
         cells.append("%.1e … %.1e" % (min(etas), max(etas)))
@@ -677,14 +682,14 @@ def main(argv=None):
 def smoke():
     """Point the study at a tiny one of its own (--smoke)."""
     global WORK, RESULTS, TABLE, ANGLES, GRID, FLAT, FLAT_DT, FIT_FROM
-    global END_TIME, SKIP, FLAT_RELAXED
+    global END_TIME, SKIP, FLAT_RELAXED, FLAT_RELAXED_OUTER
     WORK = os.path.join(ROOT, "benchmarks", "_work",
                         "smoke_hopper_convergence")
     RESULTS = os.path.join(WORK, "results.json")
     TABLE = os.path.join(WORK, "hopper-table.md")
     os.makedirs(WORK, exist_ok=True)
     ANGLES, GRID, FLAT, FLAT_DT, FIT_FROM = (30,), (8, 12, 16), (8,), (), 8
-    FLAT_RELAXED = ((8, 0.3),)
+    FLAT_RELAXED, FLAT_RELAXED_OUTER = ((8, 0.3),), 2
     END_TIME, SKIP = 1.0, 0.5
     LEVELS.clear()
     LEVELS.update(("n%d" % n, (n, 8, "min", DT, "grid series", "none"))

@@ -1193,7 +1193,9 @@ HOPPER_ETA_RELAXATION_STEEP = 0.2
 
 def hopper_eta_relaxation(angle):
     """The weakest viscosity relaxation (the largest nu1 factor) under
-    which a conical hopper of this half-angle's loop converges."""
+    which a conical hopper of this half-angle's loop converged at 16
+    cells across the orifice (at 15 degrees it did not with 32 or 48:
+    docs/numerics.md "Session 22")."""
     return HOPPER_ETA_RELAXATION_STEEP if angle < HOPPER_STEEP_ANGLE \
         else HOPPER_ETA_RELAXATION
 
