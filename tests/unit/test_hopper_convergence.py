@@ -171,9 +171,10 @@ def test_flux_correction_levels_and_table(tmp_path, monkeypatch):
 
 def test_relaxed_levels_and_table(tmp_path, monkeypatch):
     """Session 22's levels relax the viscosity between 32 outer
-    iterations (15° also by 0.2); the relaxed flat cylinder writes the
-    same loop; the table gives each angle and factor per n, the change
-    per refinement and the first-order limit of three levels."""
+    iterations (15° by 0.2; 30° also with 64); the relaxed flat cylinder
+    writes the same loop; the table gives each angle, factor and count
+    per n, the change per refinement and the limit from the two finest
+    levels, and marks an unconverged loop ‡ without extrapolating it."""
     from silofoam import foamdict, silomesh
     argv = hc.relaxed_argv("relaxed_n48")
     assert argv[argv.index("--eta-relaxation") + 1] == "0.3"
