@@ -18,9 +18,9 @@ at n = 40 (min), which put the hopper on another state (docs/numerics.md
 min at n = 16, which moves the hopper's flow rate by tens of per cent
 ("Session 18").  RELAXED: session 22's series with the viscosity relaxed
 between 32 outer iterations (the conicalHopper tutorial's loop since
-session 21), n = 16, 32, 48 (15 degrees at 48 only relaxed by 0.2, which
-its loop needs, as at every n).  FLAT: the
-flat-bottomed cylinder of the same size (a
+session 21), n = 16, 32, 48; 15 degrees relaxed by 0.2 (which silomesh
+asks below 30 degrees), and 64-iteration checks at 30 and 15 degrees.
+FLAT: the flat-bottomed cylinder of the same size (a
 blockMesh wedge, the graded entries with expansion ratio 1.3, as the
 presets' margins do not fit D_s = 60 d), which a 60-degree hopper should
 approach.
@@ -185,6 +185,11 @@ def relaxed_argv(name):
             "--ddt-flux-correction", "full", "--eta-max-cap", "harmonic"]
 
 
+def relaxed_flat_case(n, factor):
+    """The relaxed flat case with n cells, relaxed by factor."""
+    return os.path.join(WORK, "flat", relaxed_name(n, factor))
+
+
 def flat_cases(cap):
     """(cap, n, dt) of the flat cases run with flat_<cap>."""
     return [(cap, n, DT) for n in FLAT] + [c for c in FLAT_DT
@@ -258,7 +263,7 @@ def run_flat(cap_n_dt):
     harmonic cap with the relaxed loop."""
     cap, n, dt = cap_n_dt
     if cap == "relaxed":
-        case = os.path.join(WORK, "flat", relaxed_name(n, dt))
+        case = relaxed_flat_case(n, dt)
     else:
         case = flat_case(cap, n, dt)
     if os.path.exists(os.path.join(case, "flowRate.json")):
@@ -297,20 +302,17 @@ def measure(case):
 
 
 def collect(results):
-    for name in LEVELS:
-        for angle in ANGLES:
-            case = os.path.join(level_dir(name), "hopperHalfAngle_%g" % angle)
-            if os.path.exists(os.path.join(case, "flowRate.json")):
-                results.setdefault(name, {})[str(angle)] = measure(case)
-    for name, (_, _, _, angles) in RELAXED.items():
+    levels = [(name, ANGLES) for name in LEVELS]
+    levels += [(name, angles) for name, (_, _, _, angles) in RELAXED.items()]
+    for name, angles in levels:
         for angle in angles:
             case = os.path.join(level_dir(name), "hopperHalfAngle_%g" % angle)
             if os.path.exists(os.path.join(case, "flowRate.json")):
                 results.setdefault(name, {})[str(angle)] = measure(case)
     flat = [(flat_case(*c), flat_name(*c)) for cap in CAPS
             for c in flat_cases(cap)]
-    flat += [(os.path.join(WORK, "flat", relaxed_name(*nf)),
-              relaxed_name(*nf)) for nf in FLAT_RELAXED]
+    flat += [(relaxed_flat_case(*nf), relaxed_name(*nf))
+             for nf in FLAT_RELAXED]
     for case, name in flat:
         if os.path.exists(os.path.join(case, "flowRate.json")):
             results.setdefault("flat", {})[name] = measure(case)
