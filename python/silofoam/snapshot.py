@@ -310,15 +310,16 @@ def main(argv=None):
     print("largest |U|/sqrt(g d) %.3g, median I in the grains %.3g"
           % (speed[grain].max() if grain.any() else float("nan"),
              float(np.median(I[grain])) if grain.any() else float("nan")))
-    _print_cone_wall_flow(case, work, t, C / d, speed, alpha,
+    _print_cone_wall_flow(case, work, t, C, speed, alpha, (d, g),
                           args.wall_depth)
     for p in written + [foam]:
         print("wrote %s" % p)
     return 0
 
 
-def _print_cone_wall_flow(case, work, t, C, speed, alpha, depth):
-    """The mass/funnel-flow line of a conical hopper (nothing otherwise)."""
+def _print_cone_wall_flow(case, work, t, C, speed, alpha, units, depth):
+    """The mass/funnel-flow line of a conical hopper (nothing otherwise);
+    units: (d, g) of the case, speed already over sqrt(g d)."""
     from .foamfield import read_owner, read_patch_values, read_patches
     from .silomesh import GeometryError, read_silo_dict
     try:
@@ -329,13 +330,13 @@ def _print_cone_wall_flow(case, work, t, C, speed, alpha, depth):
         return
     start, n = read_patches(work)["walls"]
     cells = read_owner(work)[start:start + n]
-    d, g, _ = case_units(case)
+    d, g = units
     faces = read_patch_values(_field(work, t, "C"), "walls", cells,
                               vector=True)
     wall_speed = np.linalg.norm(read_patch_values(
         _field(work, t, "U"), "walls", cells, vector=True),
         axis=1) / np.sqrt(g * d)
-    res = cone_wall_flow(C, speed, alpha, faces / d, wall_speed,
+    res = cone_wall_flow(C / d, speed, alpha, faces / d, wall_speed,
                          geo.hopper["angle"], geo.hopper["coneHeight"] / d,
                          depth)
     print("cone wall (half-angle %g): on %.0f %% of it the grains %g d "
