@@ -305,6 +305,7 @@ def figure(name, spec, out, preset=None, pair=None):
     import matplotlib.pyplot as plt
     kind, title, curves = spec
     md, missing, marked = ["## %s" % title, ""], [], False
+    incomplete = []
     data = [(label,) + measured(folders, preset, pair)
             + (cmd, unsteady(folders, preset))
             for label, folders, cmd in curves]
@@ -323,6 +324,11 @@ def figure(name, spec, out, preset=None, pair=None):
             missing.append("`%s`" % cmd)
             continue
         marked |= bool(moving)
+        gaps = [v for v in values if v not in p]
+        if gaps:
+            incomplete.append("%s at %s = %s (`%s --values %s`)" % (
+                label, key, ", ".join("%g" % v for v in gaps), cmd,
+                ",".join("%g" % v for v in gaps)))
         md.append("| %s | " % label + " | ".join(
             ("%.2f" % p[v] + (" %+.2f" % bar[v] if v in bar else "")
              + (" †" if v in moving else ""))
@@ -372,6 +378,8 @@ def figure(name, spec, out, preset=None, pair=None):
                "differ by more than 2 %.", ""]
     if missing:
         md += ["Missing: " + "; ".join(missing), ""]
+    if incomplete:
+        md += ["Not yet run: " + "; ".join(incomplete), ""]
     return md
 
 

@@ -86,11 +86,26 @@ def test_pair_tables_carry_the_steps(tmp_path, monkeypatch):
     assert "| 100.00 +2.00 † | 61.34 +0.98 |" in row, row
     assert any(l.startswith("† not steady") for l in md)
     assert any("Missing" in l and "--friction low" in l for l in md)
+    assert not any(l.startswith("Not yet run") for l in md)
     assert os.path.exists(str(tmp_path / "dip_friction.png"))
     # a figure without any sweep lists their commands
     md = figs.figure("beverloo", figs.FIGURES["beverloo"], str(tmp_path),
                      "accurate", "fast")
     assert md[2] == "No sweeps yet: `python3 -m silofoam.sweep beverloo`", md
+
+
+def test_a_curve_with_some_points_lists_the_others(tmp_path, monkeypatch):
+    monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
+    _write(str(tmp_path), "accurate", "dip_medium", "separation",
+           {0.0: 91.0, 9.375: 59.0, 18.75: 61.0})
+    _write(str(tmp_path), "accurate", "dip_low", "separation",
+           {9.375: 67.0})
+    md = figs.figure("dip_friction", figs.FIGURES["dip_friction"],
+                     str(tmp_path), "accurate")
+    gap = [l for l in md if l.startswith("Not yet run: ")]
+    assert gap == ["Not yet run: low at L/d = 0, 18.75 "
+                   "(`python3 -m silofoam.sweep dip --friction low "
+                   "--values 0,18.75`)"], gap
 
 
 def test_pair_beverloo_fit_at_the_limits(tmp_path, monkeypatch):
