@@ -7,8 +7,9 @@
 
 For each figure: the sweep directories it reads (run by silofoam.sweep, the
 command is in FIGURES), a PNG in --out and a markdown table in
-<out>/README.md.  A figure whose sweeps are missing is listed with the
-command that makes them.  Reads flowRate.json of each case; the swept value
+<out>/README.md.  A figure whose sweeps are missing, or have only some of
+its table's points, is listed with the command that runs them (at a
+--preset: this script's --run).  Reads flowRate.json of each case; the swept value
 is the number in the case folder's name (separation_L, orificeWidth_W) or,
 for single flowing-start folders, its _L<value> suffix (default 18.75).
 
@@ -297,6 +298,18 @@ def measured(folders, preset, pair):
     return p, bar
 
 
+def rerun_command(folder, cmd, preset=None, pair=None, values=()):
+    """The command that runs a curve's sweep (values: only those): its
+    silofoam.sweep command at the standard preset, else paper_figures'
+    --run at the preset and its pair."""
+    only = " --values " + ",".join("%g" % v for v in values) if values \
+        else ""
+    if preset is None:
+        return "`%s%s`" % (cmd, only)
+    return "`benchmarks/paper_figures.py --preset %s%s --run --only %s%s`" \
+        % (preset, " --pair %s" % pair if pair else "", folder, only)
+
+
 def figure(name, spec, out, preset=None, pair=None):
     """The figure's PNG in out and its markdown lines.  With pair: each
     point carries error_bar's step to the grid limit (table: +step)."""
@@ -307,28 +320,30 @@ def figure(name, spec, out, preset=None, pair=None):
     md, missing, marked = ["## %s" % title, ""], [], False
     incomplete = []
     data = [(label,) + measured(folders, preset, pair)
-            + (cmd, unsteady(folders, preset))
+            + ((folders[0], cmd), unsteady(folders, preset))
             for label, folders, cmd in curves]
     values = sorted({v for _, p, _, _, _ in data for v in p})
     if not values:
         return ["## %s" % title, "", "No sweeps yet: " + "; ".join(
-            "`%s`" % c for _, _, c in curves), ""]
+            rerun_command(*sweep, preset=preset, pair=pair)
+            for _, _, _, sweep, _ in data), ""]
     key = "L/d" if kind == DIP else "W/d"
     fit_col = kind == BEV
     md += ["| %s | " % key + " | ".join("%g" % v for v in values) + " |"
            + (" Beverloo fit, W ≥ %g d |" % FIT_WMIN if fit_col else ""),
            "|---|" + "---|" * (len(values) + fit_col)]
     fig, ax = plt.subplots(1, 2, figsize=(10.5, 4))
-    for label, p, bar, cmd, moving in data:
+    for label, p, bar, sweep, moving in data:
         if not p:
-            missing.append("`%s`" % cmd)
+            missing.append(rerun_command(*sweep, preset=preset, pair=pair))
             continue
         marked |= bool(moving)
         gaps = [v for v in values if v not in p]
         if gaps:
-            incomplete.append("%s at %s = %s (`%s --values %s`)" % (
-                label, key, ", ".join("%g" % v for v in gaps), cmd,
-                ",".join("%g" % v for v in gaps)))
+            incomplete.append("%s at %s = %s (%s)" % (
+                label, key, ", ".join("%g" % v for v in gaps),
+                rerun_command(*sweep, preset=preset, pair=pair,
+                              values=gaps)))
         md.append("| %s | " % label + " | ".join(
             ("%.2f" % p[v] + (" %+.2f" % bar[v] if v in bar else "")
              + (" †" if v in moving else ""))

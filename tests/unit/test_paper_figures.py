@@ -85,12 +85,19 @@ def test_pair_tables_carry_the_steps(tmp_path, monkeypatch):
     # case at L = 0 is not steady, so it is marked
     assert "| 100.00 +2.00 † | 61.34 +0.98 |" in row, row
     assert any(l.startswith("† not steady") for l in md)
-    assert any("Missing" in l and "--friction low" in l for l in md)
+    # at a preset the missing curve is run by --run at the preset and pair
+    assert any(l.startswith(
+        "Missing: `benchmarks/paper_figures.py --preset accurate "
+        "--pair fast --run --only dip_low`; ") for l in md), md
     assert not any(l.startswith("Not yet run") for l in md)
     assert os.path.exists(str(tmp_path / "dip_friction.png"))
     # a figure without any sweep lists their commands
     md = figs.figure("beverloo", figs.FIGURES["beverloo"], str(tmp_path),
                      "accurate", "fast")
+    assert md[2] == "No sweeps yet: `benchmarks/paper_figures.py --preset " \
+        "accurate --pair fast --run --only beverloo`", md
+    # at the standard preset: the sweep's own command
+    md = figs.figure("beverloo", figs.FIGURES["beverloo"], str(tmp_path))
     assert md[2] == "No sweeps yet: `python3 -m silofoam.sweep beverloo`", md
 
 
@@ -104,8 +111,8 @@ def test_a_curve_with_some_points_lists_the_others(tmp_path, monkeypatch):
                      str(tmp_path), "accurate")
     gap = [l for l in md if l.startswith("Not yet run: ")]
     assert gap == ["Not yet run: low at L/d = 0, 18.75 "
-                   "(`python3 -m silofoam.sweep dip --friction low "
-                   "--values 0,18.75`)"], gap
+                   "(`benchmarks/paper_figures.py --preset accurate --run "
+                   "--only dip_low --values 0,18.75`)"], gap
 
 
 def test_pair_beverloo_fit_at_the_limits(tmp_path, monkeypatch):
