@@ -79,10 +79,14 @@ FIGURES = {
         ("F = 1/30 (paper 0.5)", ["dip_medium_F0.0333"],
          SWEEP + " dip --wall-friction 0.0333333333333" + WALL_WINDOW),
         # from rest it creeps at accurate (L = 0: 4.73; docs/numerics.md
-        # "Session 16"): a flowing start, as for high friction
-        ("F = 1/15 (paper 1), flowing start", ["dip_medium_F0.0667_flowing6"],
-         SWEEP + " dip --wall-friction 0.0666666666667 --flowing-start 6"
-         + WALL_WINDOW)]),
+        # "Session 16"): a flowing start, as for high friction; filled to
+        # 140 d it drains through a crater that doubles Q-hat between
+        # t = 30 and 40, filled to 70 d it is steady from t ~ 10
+        # (docs/numerics.md "Session 23")
+        ("F = 1/15 (paper 1), flowing start, fill 70 d",
+         ["dip_medium_F0.0667_fill70_flowing6"],
+         SWEEP + " dip --wall-friction 0.0666666666667 --fill-height 70"
+         " --flowing-start 6")]),
     "dip_dilatancy": (DIP, "Dip with dilatancy", [
         ("phi_g = 0", ["dip_medium"], SWEEP + " dip"),
         ("phi_g = 0.1", ["dip_medium_phiG0.1"], SWEEP + " dip --phi-g 0.1"),
@@ -571,7 +575,10 @@ WALL_FRICTION_NOTE = (
     "up slowly (at fast, L = 42.19 d rises until t ≈ 34 at fill 140 d; "
     "at fill 100 d it is steady from t ≈ 12 at the same Q̂), and without "
     "it the merged orifice drifts +2 % after t = 16 (docs/numerics.md "
-    "\"Session 16\"). Friction raises Q̂, though, where the paper's "
+    "\"Session 16\"). F = 1/15 is filled to 70 d and fitted over "
+    "t = 10 … 16: filled to 140 d it drains through a crater, and Q̂ "
+    "doubles between t = 30 and 40 (\"Session 23\"). Friction raises "
+    "Q̂, though, where the paper's "
     "lowers it: the "
     "walls carry part of the weight, and the pressure above the orifices "
     "falls (\"Session 15\"). The standard preset's −28 % is its PISO "
@@ -582,7 +589,7 @@ WALL_FRICTION_NOTE = (
 
 #: the wall-friction curves: (F in 1/d, sweep folder), F growing
 WALL_FRICTION_SERIES = [("1/30", "dip_medium_F0.0333"),
-                        ("1/15", "dip_medium_F0.0667_flowing6")]
+                        ("1/15", "dip_medium_F0.0667_fill70_flowing6")]
 
 
 def claim_wall_friction(preset, pair):

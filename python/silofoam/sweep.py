@@ -26,6 +26,11 @@ time-derivative correction instead of the scheme's (siloDict
 ddtFluxCorrection; folder suffix _ddt<X>); silomesh gives a conical
 hopper full, without which the 30-degree hopper's flow rate followed the
 time step by -40 % per halving (docs/numerics.md "Session 19").
+--fill-height H: the grains filled to H instead of the tutorial's
+(siloDict fillHeight H; folder suffix _fill<H>); with strong wall
+friction the tutorial's 140 d drains through a head-dependent transient
+that lasts beyond t = 40, where 70 d is steady from t ~ 10
+(docs/numerics.md "Session 23").
 --eta-max E: muICoeffs etaMax E (folder suffix _etaMax<E>).
 --eta-max-cap min|harmonic: how muI caps eta at etaMax (muICoeffs
 etaMaxCap; folder suffix _cap<cap>); the conical hopper needs harmonic
@@ -67,6 +72,7 @@ import time
 
 import numpy as np
 
+from .foamdict import read
 from .silomesh import (DDT_FLUX_CORRECTIONS, PRESETS, hopper_eta_relaxation,
                        viscosity_relaxation, write_case_dicts)
 
@@ -185,6 +191,8 @@ def make_case(case, tutorial, key, value, args):
         _set_silo_entry(silo, "maxDeltaT", repr(args.max_delta_t))
     if args.ddt_flux_correction is not None:
         _set_silo_entry(silo, "ddtFluxCorrection", args.ddt_flux_correction)
+    if args.fill_height is not None:
+        _edit(silo, "fillHeight", repr(args.fill_height))
     _edit(os.path.join(case, "system", "controlDict"), "endTime",
           repr(args.end_time))
     tp = os.path.join(case, "constant", "transportProperties")
@@ -472,6 +480,10 @@ def main(argv=None):
                     "fields nu1; 1: not relaxed; default: the tutorial's, "
                     "or for a hopper the factor its half-angle needs, 0.2 "
                     "below 30 degrees)")
+    ap.add_argument("--fill-height", type=float, default=None, metavar="H",
+                    help="the grains filled to H (d) instead of the "
+                    "tutorial's (siloDict fillHeight; 0 < H <= its "
+                    "siloHeight)")
     ap.add_argument("--end-time", type=float, default=END_TIME)
     ap.add_argument("--skip", type=float, default=None, metavar="T",
                     help="fit the flow rate over t >= T (default 8, or "
@@ -555,6 +567,14 @@ def main(argv=None):
         name += "_dt%g" % a.max_delta_t
     if a.ddt_flux_correction is not None:
         name += "_ddt%s" % a.ddt_flux_correction
+    if a.fill_height is not None:
+        height = read(os.path.join(ROOT, "tutorials", "silo", tutorial,
+                                   "system", "siloDict"))["siloHeight"]
+        if not 0 < a.fill_height <= height:
+            ap.error("--fill-height %g: must lie in (0, %g] (the %s "
+                     "tutorial's siloHeight)" % (a.fill_height, height,
+                                                 tutorial))
+        name += "_fill%g" % a.fill_height
     if a.skip is not None and not 0 <= a.skip < a.end_time:
         ap.error("--skip %g: must lie in [0, end time = %g)"
                  % (a.skip, a.end_time))

@@ -51,10 +51,12 @@ def test_curve_windows():
     # wall friction starts up slowly at large L: run to 40, fit from 32
     assert figs.WINDOWS["dip_medium_F0.0333"] == (32.0, 40.0)
     assert figs.WINDOWS["dip_medium_t40"] == (32.0, 40.0)
-    F15 = "dip_medium_F0.0667_flowing6"
-    assert "--flowing-start 6 --end-time 40 --skip 32" in " ".join(
+    # F = 1/15 at fill 70 d is steady from t ~ 10: the flowing start's
+    # own window
+    F15 = "dip_medium_F0.0667_fill70_flowing6"
+    assert "--fill-height 70 --flowing-start 6" in " ".join(
         figs.sweeps([F15])[F15])
-    assert figs.WINDOWS[F15] == (32.0, 40.0)
+    assert figs.WINDOWS[F15] == (10.0, 16.0)
 
 
 def test_a_case_fitted_over_another_window_is_refused(tmp_path,
@@ -239,7 +241,8 @@ def test_wall_friction_claim_along_F(tmp_path, monkeypatch):
            {0.0: 110.0, 4.6875: 62.0, 9.375: 60.0, 18.75: 64.0,
             42.1875: 70.0})
     # over 9.375 and 18.75: 0.906 (F = 0), 0.857 (1/30), 0.800 (1/15)
-    _write(top, "accurate", "dip_medium_F0.0667_flowing6", "separation",
+    _write(top, "accurate", "dip_medium_F0.0667_fill70_flowing6",
+           "separation",
            {0.0: 120.0, 9.375: 60.0, 18.75: 66.0, 42.1875: 75.0})
     text, verdict, _ = figs.claim_wall_friction("accurate", None)
     assert "F = 1/30: min Q̂(L)/Q̂(42.1875) = 0.857 at L = 9.375 d, " \
@@ -254,8 +257,9 @@ def test_wall_friction_claim_along_F(tmp_path, monkeypatch):
     assert verdict == "agree"
     # F = 1/15 deeper than F = 0 but shallower than F = 1/30: disagree
     shutil.rmtree(os.path.join(top, "accurate",
-                               "dip_medium_F0.0667_flowing6"))
-    _write(top, "accurate", "dip_medium_F0.0667_flowing6", "separation",
+                               "dip_medium_F0.0667_fill70_flowing6"))
+    _write(top, "accurate", "dip_medium_F0.0667_fill70_flowing6",
+           "separation",
            {0.0: 120.0, 9.375: 66.0, 18.75: 68.0, 42.1875: 75.0})
     assert figs.claim_wall_friction("accurate", None)[1] == \
         "disagree on the dip, agree on the large-L value"

@@ -373,3 +373,30 @@ def test_ddt_flux_correction_option(tmp_path, capsys):
                     "--ddt-flux-correction", "Full",
                     "--dir", str(tmp_path / "bad")])
     assert "invalid choice: 'Full'" in capsys.readouterr().err
+
+
+def test_fill_height_option(tmp_path, capsys):
+    """--fill-height H: siloDict fillHeight H, the folder says so, and the
+    grains' box of setFields follows; outside (0, siloHeight] it is
+    refused before any case is made."""
+    top = str(tmp_path / "fill")
+    assert sweep.main(["dip", "--values", "9.375", "--dir", top,
+                       "--wall-friction", "0.0666666666667",
+                       "--fill-height", "70", "--preset", "fast",
+                       "--emit-slurm"]) == 0
+    case = os.path.join(top, "separation_9.375")
+    assert read(os.path.join(case, "system", "siloDict"))["fillHeight"] == 70
+    box = open(os.path.join(case, "system", "setFieldsDict")).read()
+    top_y = float(re.search(r"box \(\S+ \S+ \S+\) \(\S+ (\S+) \S+\)",
+                            box).group(1))
+    # the grains reach the mesh line nearest to 70 d (bulk cells 3.125 d)
+    assert abs(top_y - 70) < 3.2, top_y
+    assert "--job-name=dip_medium_F0.0666667_fill70" in open(
+        os.path.join(top, "slurm.sh")).read()
+    for bad in ("0", "-5", "151"):
+        with pytest.raises(SystemExit):
+            sweep.main(["dip", "--fill-height", bad, "--emit-slurm",
+                        "--dir", str(tmp_path / ("bad" + bad))])
+        assert "--fill-height %g: must lie in (0, 150]" % float(bad) in \
+            capsys.readouterr().err
+        assert not os.path.exists(str(tmp_path / ("bad" + bad)))
