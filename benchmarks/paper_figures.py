@@ -576,8 +576,10 @@ WALL_FRICTION_NOTE = (
     "at fill 100 d it is steady from t ≈ 12 at the same Q̂), and without "
     "it the merged orifice drifts +2 % after t = 16 (docs/numerics.md "
     "\"Session 16\"). F = 1/15 is filled to 70 d and fitted over "
-    "t = 10 … 16: filled to 140 d it drains through a crater, and Q̂ "
-    "doubles between t = 30 and 40 (\"Session 23\"). Friction raises "
+    "t = 10 … 16, where the merged and the widely spaced orifices still "
+    "rise, so its dip depth is not final: filled to 140 d it drains "
+    "through a crater, and Q̂ doubles between t = 30 and 40 "
+    "(\"Session 23\"). Friction raises "
     "Q̂, though, where the paper's "
     "lowers it: the "
     "walls carry part of the weight, and the pressure above the orifices "
@@ -623,8 +625,13 @@ def claim_wall_friction(preset, pair):
                                                       smaller[0])
             deeper.append(dF[1] < ds[1])
         large = pF[top] / pF[0.0], p0[top] / p0[0.0]
-        dips.append(text + "; Q̂(%g)/Q̂(0) = %.3f against %.3f"
-                    % (top, large[0], large[1]))
+        text += "; Q̂(%g)/Q̂(0) = %.3f against %.3f" % (top, large[0],
+                                                       large[1])
+        still = sorted(set(common) & unsteady([folder], preset))
+        if still:
+            text += " (not steady at L = %s d)" % ", ".join("%g" % v
+                                                           for v in still)
+        dips.append(text)
         same.append(abs(large[0] / large[1] - 1) <= SAME_LARGE_L)
         against.append("F = %s against F = 0: " % F + _percent(
             _relative([folder], [base], preset, pair)))

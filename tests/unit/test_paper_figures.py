@@ -243,8 +243,13 @@ def test_wall_friction_claim_along_F(tmp_path, monkeypatch):
     # over 9.375 and 18.75: 0.906 (F = 0), 0.857 (1/30), 0.800 (1/15)
     _write(top, "accurate", "dip_medium_F0.0667_fill70_flowing6",
            "separation",
-           {0.0: 120.0, 9.375: 60.0, 18.75: 66.0, 42.1875: 75.0})
+           {0.0: 120.0, 9.375: 60.0, 18.75: 66.0, 42.1875: 75.0},
+           moving=(42.1875,))
     text, verdict, _ = figs.claim_wall_friction("accurate", None)
+    # a point whose window's halves disagree is named
+    assert "0.625 against 0.640 (not steady at L = 42.1875 d); F = 1/30 " \
+        "against" in text, text
+    assert text.count("not steady") == 1, text
     assert "F = 1/30: min Q̂(L)/Q̂(42.1875) = 0.857 at L = 9.375 d, " \
         "against 0.906 at 9.375 d without;" in text, text
     assert "F = 1/15: min Q̂(L)/Q̂(42.1875) over L = 0, 9.375, 18.75, " \
