@@ -9,9 +9,10 @@ For each figure: the sweep directories it reads (run by silofoam.sweep, the
 command is in FIGURES), a PNG in --out and a markdown table in
 <out>/README.md.  A figure whose sweeps are missing, or have only some of
 its table's points, is listed with the command that runs them (at a
---preset: this script's --run).  Reads flowRate.json of each case; the swept value
-is the number in the case folder's name (separation_L, orificeWidth_W) or,
-for single flowing-start folders, its _L<value> suffix (default 18.75).
+--preset: this script's --run).  Reads flowRate.json of each case; the
+swept value is the number in the case folder's name (separation_L,
+orificeWidth_W) or, for single flowing-start folders, its _L<value> suffix
+(default 18.75).
 
 Without --preset the sweeps are the standard preset's, in run/sweeps (the
 folders of each curve, globs of earlier sessions' names included).
@@ -579,14 +580,12 @@ WALL_FRICTION_NOTE = (
     "t = 10 … 16, where the merged and the widely spaced orifices still "
     "rise, so its dip depth is not final: filled to 140 d it drains "
     "through a crater, and Q̂ doubles between t = 30 and 40 "
-    "(\"Session 23\"). Friction raises "
-    "Q̂, though, where the paper's "
-    "lowers it: the "
-    "walls carry part of the weight, and the pressure above the orifices "
-    "falls (\"Session 15\"). The standard preset's −28 % is its PISO "
-    "steps, under which the sink makes the slow cells jitter: at N = 96 "
-    "the same mesh gives −22.9 % with PISO and −4.9 % with 4 outer "
-    "iterations.")
+    "(\"Session 23\"). Friction raises Q̂, though, where the paper's "
+    "lowers it: the walls carry part of the weight, and the pressure "
+    "above the orifices falls (\"Session 15\"). The standard preset's "
+    "−28 % is its PISO steps, under which the sink makes the slow cells "
+    "jitter: at N = 96 the same mesh gives −22.9 % with PISO and −4.9 % "
+    "with 4 outer iterations.")
 
 
 #: the wall-friction curves: (F in 1/d, sweep folder), F growing
