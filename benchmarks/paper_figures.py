@@ -30,6 +30,9 @@ is also kept in benchmarks/results/paper_figures.json (committed; Q_hat,
 window, steady flag, mass balance and where the number came from), and a
 case missing from run/ is read from there: a new machine regenerates the
 figures and docs/paper-comparison.md without rerunning the sweeps.
+The standard preset's sweeps are not kept there: where the sweeps found
+give fewer points than the README in --out shows, nothing is written and
+it exits non-zero (a checkout without them cannot wipe the figures).
 """
 
 import argparse
@@ -838,6 +841,27 @@ def smoke_sweeps(args):
             shell=True, executable="/bin/bash", check=True)
 
 
+def table_points(path):
+    """How many measured points the markdown tables of a figures README
+    hold (cells that start with a number; 0 without the file)."""
+    if not os.path.exists(path):
+        return 0
+    n = 0
+    for line in open(path, encoding="utf-8"):
+        if line.startswith("| ") and not line.startswith(("| L/d", "| W/d")):
+            n += sum(bool(re.match(r"-?\d+\.\d", c.strip()))
+                     for c in line.strip().strip("|").split("|")[1:])
+    return n
+
+
+def found_points(preset, pair):
+    """How many points the figures would show, counted as table_points
+    counts them."""
+    return sum(len(measured(folders, preset, pair)[0])
+               for _, _, curves in FIGURES.values()
+               for _, folders, _ in curves)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="paper_figures.py")
     ap.add_argument("--out", default=None,
@@ -887,6 +911,15 @@ def main(argv=None):
         n = store_results([a.preset] + ([a.pair] if a.pair else []))
         print("paper_figures: %d cases of run/sweeps kept in %s"
               % (n, os.path.relpath(RESULTS, ROOT)))
+    readme = os.path.join(a.out, "README.md")
+    have, found = table_points(readme), found_points(a.preset, a.pair)
+    if found < have:
+        # a checkout without the sweeps (the standard preset's are not in
+        # the results file) must not wipe the figures made from them
+        sys.exit("paper_figures: %s shows %d measured points, but the "
+                 "sweeps found give %d: nothing written (run the missing "
+                 "sweeps, or give --out another folder)"
+                 % (os.path.relpath(readme, ROOT), have, found))
     os.makedirs(a.out, exist_ok=True)
     if a.preset is None:
         head = ("Standard preset (N = 128), t = 0 … 16, Q̂ fitted over "
@@ -912,7 +945,7 @@ def main(argv=None):
           head, ""]
     for name, spec in FIGURES.items():
         md += figure(name, spec, a.out, a.preset, a.pair)
-    with open(os.path.join(a.out, "README.md"), "w") as f:
+    with open(readme, "w") as f:
         f.write("\n".join(md))
     print("\n".join(md))
     if a.preset is not None:

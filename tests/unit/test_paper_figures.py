@@ -305,3 +305,32 @@ def test_results_file_keeps_the_cases(tmp_path, monkeypatch):
         figs.points(["dip_medium"], "accurate")
     assert "results.json: accurate/dip_medium/separation_18.75: fitted " \
         "over t = 4 ... 16" in str(err.value), str(err.value)
+
+
+def test_fewer_points_do_not_overwrite_the_figures(tmp_path, monkeypatch):
+    """A checkout without the sweeps behind a figures README (the standard
+    preset's are not in the results file) refuses to rewrite it; with as
+    many points it writes."""
+    import shutil
+    top = tmp_path / "sweeps"
+    monkeypatch.setattr(figs, "SWEEPS", str(top))
+    out = tmp_path / "figures"
+    # the standard preset's sweeps: run/sweeps/<folder>
+    _write(str(top), "", "dip_medium", "separation", {0.0: 91.0, 9.375: 59.0})
+    assert figs.main(["--out", str(out)]) == 0
+    readme = out / "README.md"
+    # dip_medium is drawn in three figures: 2 points each
+    assert figs.table_points(str(readme)) == 6
+    before = readme.read_text()
+    shutil.rmtree(str(top / "dip_medium"))
+    _write(str(top), "", "dip_medium", "separation", {0.0: 91.0})
+    with pytest.raises(SystemExit) as err:
+        figs.main(["--out", str(out)])
+    assert "shows 6 measured points, but the sweeps found give 3: " \
+        "nothing written" in str(err.value)
+    assert readme.read_text() == before
+    # as many points (another value): written
+    shutil.rmtree(str(top / "dip_medium"))
+    _write(str(top), "", "dip_medium", "separation", {0.0: 91.0, 18.75: 61.0})
+    assert figs.main(["--out", str(out)]) == 0
+    assert "| 91.00 | 61.00 |" in readme.read_text()
