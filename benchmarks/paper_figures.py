@@ -854,10 +854,10 @@ def table_points(path):
     return n
 
 
-def found_points(preset, pair):
-    """How many points the figures would show, counted as table_points
-    counts them."""
-    return sum(len(measured(folders, preset, pair)[0])
+def found_points(preset):
+    """How many points the figures would show at preset, counted as
+    table_points counts them."""
+    return sum(len(points(folders, preset))
                for _, _, curves in FIGURES.values()
                for _, folders, _ in curves)
 
@@ -912,7 +912,7 @@ def main(argv=None):
         print("paper_figures: %d cases of run/sweeps kept in %s"
               % (n, os.path.relpath(RESULTS, ROOT)))
     readme = os.path.join(a.out, "README.md")
-    have, found = table_points(readme), found_points(a.preset, a.pair)
+    have, found = table_points(readme), found_points(a.preset)
     if found < have:
         # a checkout without the sweeps (the standard preset's are not in
         # the results file) must not wipe the figures made from them
