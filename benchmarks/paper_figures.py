@@ -86,11 +86,14 @@ FIGURES = {
         # "Session 16"): a flowing start, as for high friction; filled to
         # 140 d it drains through a crater that doubles Q-hat between
         # t = 30 and 40, filled to 70 d it is steady from t ~ 10
-        # (docs/numerics.md "Session 23")
+        # (docs/numerics.md "Session 23"); its ends still rise over
+        # t = 10 ... 16: fitted over t = 18 ... 26, where all but L = 0
+        # are steady (L = 0 peaks and falls as the fill drains;
+        # docs/numerics.md "Session 24")
         ("F = 1/15 (paper 1), flowing start, fill 70 d",
          ["dip_medium_F0.0667_fill70_flowing6"],
          SWEEP + " dip --wall-friction 0.0666666666667 --fill-height 70"
-         " --flowing-start 6")]),
+         " --flowing-start 6 --end-time 26 --skip 18")]),
     "dip_dilatancy": (DIP, "Dip with dilatancy", [
         ("phi_g = 0", ["dip_medium"], SWEEP + " dip"),
         ("phi_g = 0.1", ["dip_medium_phiG0.1"], SWEEP + " dip --phi-g 0.1"),
@@ -396,6 +399,11 @@ def figure(name, spec, out, preset=None, pair=None):
     fig.savefig(os.path.join(out, name + ".png"), dpi=90)
     plt.close(fig)
     md += ["", "![%s](%s.png)" % (name, name), ""]
+    windows = [(label, WINDOWS[folders[0]]) for label, folders, _ in curves]
+    if any(w != (fit_start(None, None), END_TIME) for _, w in windows):
+        md += ["Q̂ fitted over: " + "; ".join(
+            "%s t = %g … %g" % (label, w[0], w[1]) for label, w in windows)
+            + ".", ""]
     if marked:
         md += ["† not steady: the fitted Q̂ of the window's two halves "
                "differ by more than 2 %.", ""]
@@ -579,11 +587,13 @@ WALL_FRICTION_NOTE = (
     "up slowly (at fast, L = 42.19 d rises until t ≈ 34 at fill 140 d; "
     "at fill 100 d it is steady from t ≈ 12 at the same Q̂), and without "
     "it the merged orifice drifts +2 % after t = 16 (docs/numerics.md "
-    "\"Session 16\"). F = 1/15 is filled to 70 d and fitted over "
-    "t = 10 … 16, where the merged and the widely spaced orifices still "
-    "rise, so its dip depth is not final: filled to 140 d it drains "
-    "through a crater, and Q̂ doubles between t = 30 and 40 "
-    "(\"Session 23\"). Friction raises Q̂, though, where the paper's "
+    "\"Session 16\"). F = 1/15 is filled to 70 d (filled to 140 d it "
+    "drains through a crater, and Q̂ doubles between t = 30 and 40, "
+    "\"Session 23\") and fitted over t = 18 … 26, where every L but 0 "
+    "is steady; the merged orifice peaks and falls as the 70 d fill "
+    "drains (105.2 over t = 18 … 22, 91.8 over 22 … 26, \"Session 24\"), "
+    "so F = 1/15's large-L ratio is not final. Friction raises Q̂, "
+    "though, where the paper's "
     "lowers it: the walls carry part of the weight, and the pressure "
     "above the orifices falls (\"Session 15\"). The standard preset's "
     "−28 % is its PISO steps, under which the sink makes the slow cells "
@@ -927,9 +937,8 @@ def main(argv=None):
                 "F/15, docs/units.md). Commands: tutorials/silo/README.md.")
     else:
         head = ("Preset %s (%g cells across an orifice), t = 0 … 16, Q̂ "
-                "fitted over t ≥ 8 (t ≥ 10 for flowing starts; the "
-                "wall-friction figure, F = 0 included: t = 0 … 40, fitted "
-                "over t ≥ 32); F in 1/d "
+                "fitted over t ≥ 8, unless a figure lists its curves' "
+                "windows; F in 1/d "
                 "(the paper's F/15, docs/units.md)." % (
                     a.preset, orifice_cells(a.preset)))
         if a.pair:

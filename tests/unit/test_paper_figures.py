@@ -51,12 +51,12 @@ def test_curve_windows():
     # wall friction starts up slowly at large L: run to 40, fit from 32
     assert figs.WINDOWS["dip_medium_F0.0333"] == (32.0, 40.0)
     assert figs.WINDOWS["dip_medium_t40"] == (32.0, 40.0)
-    # F = 1/15 at fill 70 d is steady from t ~ 10: the flowing start's
-    # own window
+    # F = 1/15 at fill 70 d: its interior is steady from t ~ 10, its ends
+    # from t ~ 18, and L = 0 drains after t ~ 26
     F15 = "dip_medium_F0.0667_fill70_flowing6"
     assert "--fill-height 70 --flowing-start 6" in " ".join(
         figs.sweeps([F15])[F15])
-    assert figs.WINDOWS[F15] == (10.0, 16.0)
+    assert figs.WINDOWS[F15] == (18.0, 26.0)
 
 
 def test_a_case_fitted_over_another_window_is_refused(tmp_path,
@@ -115,6 +115,24 @@ def test_a_curve_with_some_points_lists_the_others(tmp_path, monkeypatch):
     assert gap == ["Not yet run: low at L/d = 0, 18.75 "
                    "(`benchmarks/paper_figures.py --preset accurate --run "
                    "--only dip_low --values 0,18.75`)"], gap
+
+
+def test_figures_list_their_curves_windows(tmp_path, monkeypatch):
+    """A figure whose curves are not all fitted over t = 8 ... 16 names
+    each curve's window; one fitted over the default does not."""
+    monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
+    _write(str(tmp_path), "accurate", "dip_medium_t40", "separation",
+           {0.0: 92.0, 9.375: 59.0})
+    md = figs.figure("dip_wall_friction", figs.FIGURES["dip_wall_friction"],
+                     str(tmp_path), "accurate")
+    assert "Q̂ fitted over: F = 0 t = 32 … 40; F = 1/30 (paper 0.5) " \
+        "t = 32 … 40; F = 1/15 (paper 1), flowing start, fill 70 d " \
+        "t = 18 … 26." in md, md
+    _write(str(tmp_path), "accurate", "beverloo", "orificeWidth",
+           {9.375: 32.0})
+    md = figs.figure("beverloo", figs.FIGURES["beverloo"], str(tmp_path),
+                     "accurate")
+    assert not any(l.startswith("Q̂ fitted over") for l in md), md
 
 
 def test_pair_beverloo_fit_at_the_limits(tmp_path, monkeypatch):
