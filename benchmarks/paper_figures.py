@@ -506,11 +506,17 @@ DIP_DEPTH = 0.02
 
 def claim_dip_friction(preset, pair):
     out, verdicts, standard = [], [], []
-    for friction, dips in (("low", False), ("medium", True),
-                           ("high", True)):
-        d = _dip(["dip_" + friction], preset, pair)
+    # high friction is bistable at coarse grids (from rest it creeps):
+    # its flowing start, where measured, is a second high-friction curve
+    for friction, folder, dips in (("low", "dip_low", False),
+                                   ("medium", "dip_medium", True),
+                                   ("high", "dip_high", True),
+                                   ("high, flowing start",
+                                    "dip_high_flowing6", True)):
+        d = _dip([folder], preset, pair)
         if d is None:
-            standard.append("%s %s" % (friction, STANDARD_DIP[friction]))
+            if friction in STANDARD_DIP:
+                standard.append("%s %s" % (friction, STANDARD_DIP[friction]))
             continue
         L, r, r0, top = d
         out.append("%s: min Q̂(L)/Q̂(%g) = %.3f at L = %g d%s" % (
@@ -523,7 +529,7 @@ def claim_dip_friction(preset, pair):
         out.append("*standard: %s*" % "; ".join(standard))
     return "; ".join(out), ("agree" if all(verdicts) else "disagree") + (
         "" if not standard else " (%d of 3 frictions at this preset)"
-        % len(verdicts)), (
+        % (3 - len(standard))), (
         "A dip counts when its minimum is at least %g %% below Q̂(L_max) "
         "(the paper: low friction \"does not dip significantly\")."
         % (100 * DIP_DEPTH))

@@ -179,6 +179,17 @@ def test_comparison_measures_what_it_has(tmp_path, monkeypatch):
     assert "medium: min Q̂(L)/Q̂(42.1875) = 0.887 at L = 4.6875 d " \
         "(0.889 at the limits)" in dip, dip
     assert "| agree (2 of 3 frictions at this preset) |" in dip, dip
+    # high friction's flowing start joins the row where it was measured;
+    # from rest falls back to the standard text, and still counts as
+    # not measured here; a flowing start without a dip disagrees
+    _write(str(tmp_path), "accurate", "dip_high_flowing6", "separation",
+           {0.0: 100.0, 4.6875: 61.0, 18.75: 61.5, 42.1875: 62.0})
+    dip = [l for l in figs.comparison("accurate", "fast", path)
+           if l.startswith("| The dip appears")][0]
+    assert "; high, flowing start: min Q̂(L)/Q̂(42.1875) = 0.984 at " \
+        "L = 4.6875 d;" in dip, dip
+    assert "*standard: high creeps from rest" in dip, dip
+    assert "| disagree (2 of 3 frictions at this preset) |" in dip, dip
     large = [l for l in lines if l.startswith("| The normalised")][0]
     assert "accurate: Q̂(42.1875)/Q̂(0) = 0.620 (0.624 at the limits)" \
         in large, large
