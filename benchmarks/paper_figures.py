@@ -50,6 +50,20 @@ SWEEPS = os.path.join(ROOT, "run", "sweeps")
 #: {sweep folder: {case folder: {Q_hat, window, steady, mass_balance,
 #: source}}}}
 RESULTS = os.path.join(ROOT, "benchmarks", "results", "paper_figures.json")
+#: the kinematic model's fits at each preset (store_kinematic): {preset:
+#: {silo: silofoam.kinematic's result}}, kept in git
+KINEMATIC_RESULTS = os.path.join(ROOT, "benchmarks", "results",
+                                 "kinematic.json")
+#: the silos the kinematic model is fitted to: (silo, sweep folder, case,
+#: time); the two-orifice one over its steady window (docs/numerics.md
+#: "Session 16")
+KINEMATIC_CASES = [("one orifice", "beverloo", "orificeWidth_9.375", "16"),
+                   ("two orifices", "dip_medium_t40", "separation_18.75",
+                    "36")]
+#: the heights it samples (d)
+KINEMATIC_HEIGHTS = (10.0, 20.0, 40.0, 60.0, 80.0, 100.0)
+#: "high in the silo": from this height up (d)
+KINEMATIC_HIGH = 60.0
 sys.path.insert(0, os.path.join(ROOT, "python"))
 
 from silofoam.silomesh import PRESETS  # noqa: E402
@@ -232,6 +246,34 @@ def store_results(presets):
         os.makedirs(os.path.dirname(RESULTS), exist_ok=True)
         with open(RESULTS, "w") as f:
             json.dump(results, f, indent=1, sort_keys=True)
+    return n
+
+
+def store_kinematic(preset, out):
+    """Fit the kinematic model (silofoam.kinematic) to each silo of
+    KINEMATIC_CASES found under run/sweeps/<preset>, keep the fits in
+    KINEMATIC_RESULTS and their plots in out; the number fitted."""
+    from silofoam import kinematic
+    kept = {}
+    if os.path.exists(KINEMATIC_RESULTS):
+        with open(KINEMATIC_RESULTS) as f:
+            kept = json.load(f)
+    n = 0
+    for silo, folder, name, time in KINEMATIC_CASES:
+        case = os.path.join(sweep_dir(folder, preset), name)
+        if not os.path.isdir(os.path.join(case, time)):
+            continue
+        result, samples = kinematic.analyse(case, list(KINEMATIC_HEIGHTS),
+                                            time=time)
+        result["case"] = os.path.relpath(case, ROOT)
+        kept.setdefault(preset, {})[silo] = result
+        os.makedirs(out, exist_ok=True)
+        kinematic.plot(result, samples, os.path.join(
+            out, "kinematic_%s.png" % silo.replace(" ", "_")))
+        n += 1
+    if n:
+        with open(KINEMATIC_RESULTS, "w") as f:
+            json.dump(kept, f, indent=1, sort_keys=True)
     return n
 
 
@@ -581,6 +623,44 @@ def _percent(rel):
         for v, (r, r0) in rel.items())
 
 
+def claim_kinematic(preset, pair):
+    """The kinematic model's fits at preset (KINEMATIC_RESULTS): its
+    global B, how B(y) varies, and the peak velocity of μ(I) over the
+    model's from KINEMATIC_HIGH up (below 1: flatter, the paper's plug
+    flow)."""
+    if not os.path.exists(KINEMATIC_RESULTS):
+        return None
+    with open(KINEMATIC_RESULTS) as f:
+        fits = json.load(f).get(preset)
+    if not fits:
+        return None
+    texts, flatter, spread = [], [], []
+    for silo, _, _, _ in KINEMATIC_CASES:
+        if silo not in fits:
+            continue
+        r = fits[silo]
+        B = [h["B_height"] for h in r["heights"]]
+        high = [h["peak_ratio"] for h in r["heights"]
+                if h["height"] >= KINEMATIC_HIGH]
+        texts.append("%s, t = %s: global B = %.2f d; B(y) %.2f d at %g d "
+                     "… %.2f d at most; peak velocity μ(I)/kinematic "
+                     "%.2f–%.2f from %g d up" % (
+                         silo, r["time"], r["B"], B[0],
+                         r["heights"][0]["height"], max(B), min(high),
+                         max(high), KINEMATIC_HIGH))
+        flatter.append(max(high) < 1)
+        spread.append(max(B) / min(B))
+    if not texts:
+        return None
+    return "; ".join(texts), "agree" if all(flatter) else "disagree", (
+        "The μ(I) profiles are flatter than the model's from %g d up, as "
+        "the paper says; but one B does not fit: B(y) varies by a factor "
+        "of %.1f–%.1f between %g and %g d (tutorials/silo/README.md "
+        "\"Kinematic model\")." % (KINEMATIC_HIGH, min(spread),
+                                     max(spread), KINEMATIC_HEIGHTS[0],
+                                     KINEMATIC_HEIGHTS[-1]))
+
+
 #: the half-width of "about" in the paper's relative claims (-20 %, half)
 ABOUT = 0.05
 #: the normalised large-L value counts as unchanged within this share
@@ -795,7 +875,7 @@ CLAIMS = [
      "this repository."),
     ("The kinematic model: one fitted B; μ(I) profiles flatter high in "
      "the silo (plug flow)", "no number for B; flatter μ(I) profiles "
-     "above", None,
+     "above", claim_kinematic,
      ("standard, t = 15: global B = 4.85 d (one orifice), 5.15 d (two); "
       "B(y) grows from 1.4 d at 10 d to 9.6 d at 40 d; peak velocity "
       "μ(I)/kinematic 0.74–0.88 from 40 d up", "agree"),
@@ -927,6 +1007,9 @@ def main(argv=None):
         n = store_results([a.preset] + ([a.pair] if a.pair else []))
         print("paper_figures: %d cases of run/sweeps kept in %s"
               % (n, os.path.relpath(RESULTS, ROOT)))
+        n = store_kinematic(a.preset, a.out)
+        print("paper_figures: %d kinematic fits kept in %s"
+              % (n, os.path.relpath(KINEMATIC_RESULTS, ROOT)))
     readme = os.path.join(a.out, "README.md")
     have, found = table_points(readme), found_points(a.preset)
     if found < have:

@@ -16,6 +16,8 @@ def own_results(tmp_path, monkeypatch):
     """Each test keeps its cases in its own results file, not in the
     committed benchmarks/results/paper_figures.json."""
     monkeypatch.setattr(figs, "RESULTS", str(tmp_path / "results.json"))
+    monkeypatch.setattr(figs, "KINEMATIC_RESULTS",
+                        str(tmp_path / "kinematic.json"))
 
 
 def test_error_bar_is_first_order_richardson():
@@ -363,3 +365,44 @@ def test_fewer_points_do_not_overwrite_the_figures(tmp_path, monkeypatch):
     _write(str(top), "", "dip_medium", "separation", {0.0: 91.0, 18.75: 61.0})
     assert figs.main(["--out", str(out)]) == 0
     assert "| 91.00 | 61.00 |" in readme.read_text()
+
+
+def _kinematic_fit(B, peaks):
+    """A silofoam.kinematic result with B(y) and peak ratios at
+    KINEMATIC_HEIGHTS."""
+    return {"time": "36", "B": 5.0, "heights": [
+        {"height": h, "B_height": b, "peak_ratio": r}
+        for h, b, r in zip(figs.KINEMATIC_HEIGHTS, B, peaks)]}
+
+
+def test_kinematic_claim_from_the_kept_fits(tmp_path, monkeypatch):
+    """The kinematic row is measured where the preset's fits are kept:
+    flatter μ(I) profiles from 60 d up agree with the paper; a profile
+    sharper than the model's there disagrees; none kept: the standard
+    text."""
+    path = str(tmp_path / "c.md")
+    row = [l for l in figs.comparison("accurate", None, path)
+           if l.startswith("| The kinematic")][0]
+    assert "| *standard, t = 15: global B = 4.85 d" in row, row
+    fits = {"accurate": {
+        "one orifice": _kinematic_fit([1.0, 4.0, 8.0, 9.0, 8.0, 7.0],
+                                      [1.9, 1.1, 0.8, 0.75, 0.8, 0.85]),
+        "two orifices": _kinematic_fit([2.0, 4.0, 7.0, 8.0, 8.0, 8.0],
+                                       [1.6, 1.0, 1.0, 0.83, 0.81, 0.8])}}
+    json.dump(fits, open(figs.KINEMATIC_RESULTS, "w"))
+    text, verdict, note = figs.claim_kinematic("accurate", None)
+    assert text == (
+        "one orifice, t = 36: global B = 5.00 d; B(y) 1.00 d at 10 d … "
+        "9.00 d at most; peak velocity μ(I)/kinematic 0.75–0.85 from 60 d "
+        "up; two orifices, t = 36: global B = 5.00 d; B(y) 2.00 d at 10 d "
+        "… 8.00 d at most; peak velocity μ(I)/kinematic 0.80–0.83 from "
+        "60 d up"), text
+    assert verdict == "agree"
+    assert "a factor of 4.0–9.0 between 10 and 100 d" in note, note
+    row = [l for l in figs.comparison("accurate", None, path)
+           if l.startswith("| The kinematic")][0]
+    assert "| accurate: one orifice, t = 36" in row, row
+    fits["accurate"]["two orifices"]["heights"][4]["peak_ratio"] = 1.05
+    json.dump(fits, open(figs.KINEMATIC_RESULTS, "w"))
+    assert figs.claim_kinematic("accurate", None)[1] == "disagree"
+    assert figs.claim_kinematic("fast", None) is None
