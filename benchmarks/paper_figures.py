@@ -30,6 +30,9 @@ is also kept in benchmarks/results/paper_figures.json (committed; Q_hat,
 window, steady flag, mass balance and where the number came from), and a
 case missing from run/ is read from there: a new machine regenerates the
 figures and docs/paper-comparison.md without rerunning the sweeps.
+The kinematic model is fitted the same way to the preset's silos of
+KINEMATIC_CASES where run/ has them (benchmarks/results/kinematic.json,
+plots kinematic_*.png in --out).
 The standard preset's sweeps are not kept there: where the sweeps found
 give fewer points than the README in --out shows, nothing is written and
 it exits non-zero (a checkout without them cannot wipe the figures).
