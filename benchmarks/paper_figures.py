@@ -266,8 +266,12 @@ def store_kinematic(preset, out):
         case = os.path.join(sweep_dir(folder, preset), name)
         if not os.path.isdir(os.path.join(case, time)):
             continue
-        result, samples = kinematic.analyse(case, list(KINEMATIC_HEIGHTS),
-                                            time=time)
+        try:
+            result, samples = kinematic.analyse(
+                case, list(KINEMATIC_HEIGHTS), time=time)
+        except kinematic.KinematicError as err:
+            sys.exit("paper_figures: the kinematic fit of %s failed: %s"
+                     % (case, err))
         result["case"] = os.path.relpath(case, ROOT)
         kept.setdefault(preset, {})[silo] = result
         os.makedirs(out, exist_ok=True)
@@ -1010,9 +1014,6 @@ def main(argv=None):
         n = store_results([a.preset] + ([a.pair] if a.pair else []))
         print("paper_figures: %d cases of run/sweeps kept in %s"
               % (n, os.path.relpath(RESULTS, ROOT)))
-        n = store_kinematic(a.preset, a.out)
-        print("paper_figures: %d kinematic fits kept in %s"
-              % (n, os.path.relpath(KINEMATIC_RESULTS, ROOT)))
     readme = os.path.join(a.out, "README.md")
     have, found = table_points(readme), found_points(a.preset)
     if found < have:
@@ -1023,6 +1024,10 @@ def main(argv=None):
                  "sweeps, or give --out another folder)"
                  % (os.path.relpath(readme, ROOT), have, found))
     os.makedirs(a.out, exist_ok=True)
+    if a.preset is not None:
+        n = store_kinematic(a.preset, a.out)
+        print("paper_figures: %d kinematic fits kept in %s"
+              % (n, os.path.relpath(KINEMATIC_RESULTS, ROOT)))
     if a.preset is None:
         head = ("Standard preset (N = 128), t = 0 … 16, Q̂ fitted over "
                 "t ≥ 8 (t ≥ 10 for flowing starts); F in 1/d (the paper's "
