@@ -284,6 +284,36 @@ def store_kinematic(preset, out):
     return n
 
 
+def kinematic_section(preset):
+    """The figures README's lines on the kinematic fits kept for preset
+    (none kept: none). Lists, not tables: table_points counts tables."""
+    if not os.path.exists(KINEMATIC_RESULTS):
+        return []
+    with open(KINEMATIC_RESULTS) as f:
+        fits = json.load(f).get(preset, {})
+    md = []
+    for silo, _, _, _ in KINEMATIC_CASES:
+        if silo not in fits:
+            continue
+        r = fits[silo]
+        heights = r["heights"]
+        md += ["- %s (`%s`, t = %s): global B = %.2f d, Q = %.2f per "
+               "orifice (area flux); at y = %s d: B(y) = %s d, peak "
+               "velocity μ(I)/model = %s." % (
+                   silo, r["case"], r["time"], r["B"], r["Q"],
+                   ", ".join("%g" % h["height"] for h in heights),
+                   ", ".join("%.2f" % h["B_height"] for h in heights),
+                   ", ".join("%.2f" % h["peak_ratio"] for h in heights)),
+               "", "![kinematic %s](kinematic_%s.png)" % (
+                   silo, silo.replace(" ", "_")), ""]
+    if md:
+        md = ["## The kinematic model fitted to μ(I) (paper Fig. "
+              "kinematic_compare)", "", "Lines: the Nedderman–Tüzün model with one "
+              "global B; points: U_y sampled where α ≥ 0.5 "
+              "(silofoam.kinematic).", ""] + md
+    return md
+
+
 def preset_cases(folder, preset):
     """{case name: record} of one curve at preset: the cases under
     run/sweeps/<preset>/<folder>, or where that has none, the records
@@ -1051,6 +1081,8 @@ def main(argv=None):
           head, ""]
     for name, spec in FIGURES.items():
         md += figure(name, spec, a.out, a.preset, a.pair)
+    if a.preset is not None:
+        md += kinematic_section(a.preset)
     with open(readme, "w") as f:
         f.write("\n".join(md))
     print("\n".join(md))

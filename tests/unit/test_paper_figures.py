@@ -370,7 +370,8 @@ def test_fewer_points_do_not_overwrite_the_figures(tmp_path, monkeypatch):
 def _kinematic_fit(B, peaks):
     """A silofoam.kinematic result with B(y) and peak ratios at
     KINEMATIC_HEIGHTS."""
-    return {"time": "36", "B": 5.0, "heights": [
+    return {"time": "36", "B": 5.0, "Q": 30.0, "case": "run/x",
+            "heights": [
         {"height": h, "B_height": b, "peak_ratio": r}
         for h, b, r in zip(figs.KINEMATIC_HEIGHTS, B, peaks)]}
 
@@ -402,6 +403,16 @@ def test_kinematic_claim_from_the_kept_fits(tmp_path, monkeypatch):
     row = [l for l in figs.comparison("accurate", None, path)
            if l.startswith("| The kinematic")][0]
     assert "| accurate: one orifice, t = 36" in row, row
+    # the figures README lists the fits, in no table the guard counts
+    md = figs.kinematic_section("accurate")
+    assert "- one orifice (`run/x`, t = 36): global B = 5.00 d, Q = 30.00 " \
+        "per orifice (area flux); at y = 10, 20, 40, 60, 80, 100 d: " \
+        "B(y) = 1.00, 4.00, 8.00, 9.00, 8.00, 7.00 d, peak velocity " \
+        "μ(I)/model = 1.90, 1.10, 0.80, 0.75, 0.80, 0.85." in md, md
+    readme = tmp_path / "README.md"
+    readme.write_text("\n".join(md))
+    assert figs.table_points(str(readme)) == 0
+    assert figs.kinematic_section("fast") == []
     fits["accurate"]["two orifices"]["heights"][4]["peak_ratio"] = 1.05
     json.dump(fits, open(figs.KINEMATIC_RESULTS, "w"))
     assert figs.claim_kinematic("accurate", None)[1] == "disagree"
