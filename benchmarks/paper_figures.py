@@ -819,23 +819,34 @@ def claim_nonlocal(preset, pair):
         verdict += ", %s on the dip (%s)" % (
             "agree" if rA > r0 else "disagree",
             "shallower" if rA > r0 else "deeper")
-        # the same depth along A, where the other A's have these points
-        series, moving = [], []
-        used = inner + [common[-1]]
+        # the same depth along A, over the separations the A's share with
+        # μ(I) and A = 0.5; an A whose points would leave fewer than two
+        # inner ones (or drop the largest L) is left out
+        shared, curves = set(common), []
         for a, folder in NONLOCAL_SERIES:
             pa, _ = measured([folder], preset, pair)
-            if all(v in pa for v in used):
-                series.append("%s %.3f" % (a, min(pa[v] for v in inner)
-                                           / pa[common[-1]]))
-                still = sorted(set(used) & unsteady([folder], preset))
+            keep = shared & set(pa)
+            if common[-1] in keep and len(
+                    [v for v in keep if 0 < v < common[-1]]) >= 2:
+                shared = keep
+                curves.append((a, folder, pa))
+        shared = sorted(shared)
+        inner_s = [v for v in shared if 0 < v < shared[-1]]
+        if len(curves) > 1:
+            top, moving = shared[-1], []
+            series = ["0 %.3f" % (min(p0[v] for v in inner_s) / p0[top])]
+            for a, folder, pa in curves:
+                series.append("%s %.3f" % (a, min(pa[v] for v in inner_s)
+                                           / pa[top]))
+                still = sorted(set(shared) & unsteady([folder], preset))
                 if still:
                     moving.append("A = %s at L = %s d" % (
                         a, ", ".join("%g" % v for v in still)))
-        if len(series) > 1:
-            text += "; the same along A: 0 %.3f, %s" % (r0,
-                                                       ", ".join(series))
-        if moving:
-            text += " (not steady: %s)" % "; ".join(moving)
+            text += "; the same along A%s: %s" % (
+                "" if shared == common else " (over L = %s d)" % ", ".join(
+                    "%g" % v for v in inner_s), ", ".join(series))
+            if moving:
+                text += " (not steady: %s)" % "; ".join(moving)
     return text, verdict, (
         "The reduction shrinks with the resolution: −17, −14 and −13 % at "
         "N = 96, 128 and 160 (docs/choosing-models.md), a few per cent "

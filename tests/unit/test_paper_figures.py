@@ -417,3 +417,24 @@ def test_kinematic_claim_from_the_kept_fits(tmp_path, monkeypatch):
     json.dump(fits, open(figs.KINEMATIC_RESULTS, "w"))
     assert figs.claim_kinematic("accurate", None)[1] == "disagree"
     assert figs.claim_kinematic("fast", None) is None
+
+
+def test_nonlocal_series_over_the_shared_separations(tmp_path, monkeypatch):
+    """Where A = 0.5 has more separations than the other A's, the depth
+    along A is taken over the ones they share (named), not dropped."""
+    monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
+    top = str(tmp_path)
+    _write(top, "accurate", "dip_medium", "separation",
+           {2.34375: 65.0, 4.6875: 60.0, 18.75: 61.0, 42.1875: 64.0})
+    _write(top, "accurate", "dip_medium_A0.5_flowing6", "separation",
+           {2.34375: 63.0, 4.6875: 60.0, 18.75: 59.0, 42.1875: 62.0})
+    for folder, q in (("dip_medium_A0.25_flowing6", 61.0),
+                      ("dip_medium_A1_flowing6", 58.0)):
+        _write(top, "accurate", folder, "separation",
+               {2.34375: 64.0, 4.6875: q, 42.1875: 64.0})
+    text = figs.claim_nonlocal("accurate", None)[0]
+    # A = 0.5 over its own points: min 59/62 at 18.75 d
+    assert "over L = 2.34375, 4.6875, 18.75 d: 0.952 against 0.938" in text
+    # along A over 2.34 and 4.69 d: 60/64, 61/64, 60/62, 58/64
+    assert text.endswith("; the same along A (over L = 2.34375, 4.6875 "
+                         "d): 0 0.938, 0.25 0.953, 0.5 0.968, 1 0.906"), text
