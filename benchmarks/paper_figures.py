@@ -252,16 +252,20 @@ def store_results(presets):
     return n
 
 
+def load_kinematic():
+    """KINEMATIC_RESULTS ({} without the file)."""
+    if os.path.exists(KINEMATIC_RESULTS):
+        with open(KINEMATIC_RESULTS) as f:
+            return json.load(f)
+    return {}
+
+
 def store_kinematic(preset, out):
     """Fit the kinematic model (silofoam.kinematic) to each silo of
     KINEMATIC_CASES found under run/sweeps/<preset>, keep the fits in
     KINEMATIC_RESULTS and their plots in out; the number fitted."""
     from silofoam import kinematic
-    kept = {}
-    if os.path.exists(KINEMATIC_RESULTS):
-        with open(KINEMATIC_RESULTS) as f:
-            kept = json.load(f)
-    n = 0
+    kept, n = load_kinematic(), 0
     for silo, folder, name, time in KINEMATIC_CASES:
         case = os.path.join(sweep_dir(folder, preset), name)
         if not os.path.isdir(os.path.join(case, time)):
@@ -287,11 +291,7 @@ def store_kinematic(preset, out):
 def kinematic_section(preset):
     """The figures README's lines on the kinematic fits kept for preset
     (none kept: none). Lists, not tables: table_points counts tables."""
-    if not os.path.exists(KINEMATIC_RESULTS):
-        return []
-    with open(KINEMATIC_RESULTS) as f:
-        fits = json.load(f).get(preset, {})
-    md = []
+    fits, md = load_kinematic().get(preset, {}), []
     for silo, _, _, _ in KINEMATIC_CASES:
         if silo not in fits:
             continue
@@ -665,10 +665,7 @@ def claim_kinematic(preset, pair):
     global B, how B(y) varies, and the peak velocity of μ(I) over the
     model's from KINEMATIC_HIGH up (below 1: flatter, the paper's plug
     flow)."""
-    if not os.path.exists(KINEMATIC_RESULTS):
-        return None
-    with open(KINEMATIC_RESULTS) as f:
-        fits = json.load(f).get(preset)
+    fits = load_kinematic().get(preset)
     if not fits:
         return None
     texts, flatter, spread = [], [], []
