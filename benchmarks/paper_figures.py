@@ -778,13 +778,59 @@ def claim_wall_friction(preset, pair):
     return "; ".join(dips + against), verdict, WALL_FRICTION_NOTE
 
 
+#: the dilatancy curves (φ_g, sweep folder), from rest
+DILATANCY_SERIES = [("0.1", "dip_medium_phiG0.1"),
+                    ("0.2", "dip_medium_phiG0.2"),
+                    ("0.4", "dip_medium_phiG0.4")]
+
+
 def claim_dilatancy(preset, pair):
-    rel = _relative(["dip_medium_phiG0.2"], ["dip_medium"], preset, pair)
+    """φ_g = 0.2 against μ(I) (the paper: −20 %); where the curves have
+    L = 0, the paper's further claim along φ_g: Q̂(L)/Q̂(0) dips deeper
+    as φ_g grows, over the separations the φ_g's share."""
+    base = "dip_medium"
+    rel = _relative(["dip_medium_phiG0.2"], [base], preset, pair)
     if not rel:
         return None
     ok = all(abs(r - 0.8) <= ABOUT for r, _ in rel.values())
-    return ("φ_g = 0.2 against φ_g = 0: " + _percent(rel),
-            "agree" if ok else "disagree", None)
+    text = "φ_g = 0.2 against φ_g = 0: " + _percent(rel)
+    verdict = "agree" if ok else "disagree"
+    p0, _ = measured([base], preset, pair)
+    shared, curves = set(p0), []
+    for phi, folder in DILATANCY_SERIES:
+        pa, _ = measured([folder], preset, pair)
+        keep = shared & set(pa)
+        # a φ_g whose points would leave L = 0 or fewer than two L > 0
+        # is left out
+        if 0.0 in keep and len([v for v in keep if v > 0]) >= 2:
+            shared = keep
+            curves.append((phi, folder, pa))
+    if not curves:
+        return text, verdict, None
+    shared = sorted(shared)
+    inner = [v for v in shared if v > 0]
+    depth = [min(p0[v] for v in inner) / p0[0.0]]
+    series, change, moving = ["0 %.3f" % depth[0]], [], []
+    for phi, folder, pa in curves:
+        depth.append(min(pa[v] for v in inner) / pa[0.0])
+        series.append("%s %.3f" % (phi, depth[-1]))
+        r = [pa[v] / p0[v] - 1 for v in shared]
+        change.append("%s %s … %s %%" % (phi, _signed(100 * min(r)),
+                                         _signed(100 * max(r))))
+        still = sorted(set(shared) & unsteady([folder], preset))
+        if still:
+            moving.append("φ_g = %s at L = %s d" % (
+                phi, ", ".join("%g" % v for v in still)))
+    deeper = all(b < a for a, b in zip(depth, depth[1:]))
+    text += ("; over L = %s d: against φ_g = 0 %s; min Q̂(L)/Q̂(0) along "
+             "φ_g: %s" % (", ".join("%g" % v for v in shared),
+                          ", ".join(change), ", ".join(series)))
+    if moving:
+        text += " (not steady: %s)" % "; ".join(moving)
+    verdict = "%s on the factor, %s on the normalised dip (%s)" % (
+        verdict, "agree" if deeper else "disagree",
+        "deeper as φ_g grows" if deeper else "not deeper at each step")
+    return text, verdict, None
 
 
 #: the nonlocal curves (A, sweep folder), flowing starts

@@ -258,6 +258,49 @@ def test_extension_claims_measured(tmp_path, monkeypatch):
     assert "| accurate: φ_g = 0.2 against φ_g = 0: −20.0 %" in row, row
 
 
+def test_dilatancy_along_phi_g(tmp_path, monkeypatch):
+    """With L = 0 in the curves, the dilatancy row adds the paper's
+    trend along φ_g: Q̂(L)/Q̂(0) dips deeper as φ_g grows, over the
+    separations the φ_g's share; a φ_g without L = 0 is left out, and the
+    verdict turns when one step is not deeper."""
+    import shutil
+    monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
+    top = str(tmp_path)
+    _write(top, "accurate", "dip_medium", "separation",
+           {0.0: 100.0, 4.6875: 60.0, 9.375: 58.0, 42.1875: 64.0})
+    # 0.2: -20 % at L = 0, -10 % … -10.3 % elsewhere; dip 52/80 = 0.650
+    _write(top, "accurate", "dip_medium_phiG0.2", "separation",
+           {0.0: 80.0, 4.6875: 54.0, 9.375: 52.0, 42.1875: 57.6},
+           moving=(4.6875,))
+    # 0.4: dip 40/60 = 0.667, shallower than 0.2's
+    _write(top, "accurate", "dip_medium_phiG0.4", "separation",
+           {0.0: 60.0, 4.6875: 41.0, 9.375: 40.0, 42.1875: 45.0})
+    # 0.1 has no L = 0: left out
+    _write(top, "accurate", "dip_medium_phiG0.1", "separation",
+           {4.6875: 59.0, 9.375: 57.0, 42.1875: 63.0})
+    text, verdict, _ = figs.claim_dilatancy("accurate", None)
+    assert text.startswith("φ_g = 0.2 against φ_g = 0: −20.0 % at L = 0 d, "
+                           "−10.0 % at L = 4.6875 d"), text
+    assert "; over L = 0, 4.6875, 9.375, 42.1875 d: against φ_g = 0 " \
+        "0.2 −20.0 … −10.0 %, 0.4 −40.0 … −29.7 %; min Q̂(L)/Q̂(0) along " \
+        "φ_g: 0 0.580, 0.2 0.650, 0.4 0.667 (not steady: φ_g = 0.2 at " \
+        "L = 4.6875 d)" in text, text
+    assert verdict == "disagree on the factor, disagree on the normalised " \
+        "dip (not deeper at each step)"
+    # deeper at each step: 0.2 dips to 0.55, 0.4 to 0.50
+    for phi, qs in (("0.2", {0.0: 100.0, 4.6875: 58.0, 9.375: 55.0,
+                             42.1875: 62.0}),
+                    ("0.4", {0.0: 100.0, 4.6875: 52.0, 9.375: 50.0,
+                             42.1875: 60.0})):
+        shutil.rmtree(os.path.join(top, "accurate", "dip_medium_phiG" + phi))
+        _write(top, "accurate", "dip_medium_phiG" + phi, "separation", qs)
+    text, verdict, _ = figs.claim_dilatancy("accurate", None)
+    assert "along φ_g: 0 0.580, 0.2 0.550, 0.4 0.500" in text, text
+    assert "not steady" not in text
+    assert verdict == "disagree on the factor, agree on the normalised " \
+        "dip (deeper as φ_g grows)"
+
+
 def test_wall_friction_claim_along_F(tmp_path, monkeypatch):
     """The second wall-friction curve (F = 1/15, fewer separations) is
     compared with F = 0 and F = 1/30 over the separations it has; the
