@@ -778,6 +778,27 @@ def claim_wall_friction(preset, pair):
     return "; ".join(dips + against), verdict, WALL_FRICTION_NOTE
 
 
+#: why the paper's dilatancy cannot be matched: its sign
+DILATANCY_SIGN_NOTE = (
+    "The paper's source ∇·u = +(1/ρ)Dρ/Dt has the sign opposite to mass "
+    "conservation; siloFoam's default conserves grain mass, and the "
+    "paper's form destroys grains (60 % of the outflow per time unit, "
+    "docs/numerics.md \"The paper's sign\"). What the paper's code did "
+    "with its density cannot be reproduced from its text.")
+
+#: what the accurate dilatancy curves measured (docs/numerics.md
+#: "Session 25"), before the sign
+DILATANCY_NOTE = (
+    "Dilatancy lowers the packing at the outlets by about 10 % at every "
+    "separation (α = 0.89–0.91 of φ_max at φ_g = 0.2 over t = 10 … 16), "
+    "the size of the loss at large L; at close orifices the exit speed "
+    "rises instead (L = 2.34 d: 4.07 against 3.46, Q̂/2W, without "
+    "dilatancy at accurate, 3.92 against 3.59 at fast), so Q̂ rises there, "
+    "and the more so the finer the grid: the close-orifice gains are not "
+    "converged. "
+    "The large-L flows fall most, which removes the dip, as at the "
+    "standard preset (docs/choosing-models.md). ")
+
 #: the dilatancy curves (φ_g, sweep folder), from rest
 DILATANCY_SERIES = [("0.1", "dip_medium_phiG0.1"),
                     ("0.2", "dip_medium_phiG0.2"),
@@ -786,8 +807,9 @@ DILATANCY_SERIES = [("0.1", "dip_medium_phiG0.1"),
 
 def claim_dilatancy(preset, pair):
     """φ_g = 0.2 against μ(I) (the paper: −20 %); where the curves have
-    L = 0, the paper's further claim along φ_g: Q̂(L)/Q̂(0) dips deeper
-    as φ_g grows, over the separations the φ_g's share."""
+    L = 0, the paper's two claims along φ_g, over the separations the
+    φ_g's share: the dip stays at every φ_g (a minimum DIP_DEPTH below
+    Q̂(L_max)), and Q̂(L)/Q̂(0) dips deeper as φ_g grows."""
     base = "dip_medium"
     rel = _relative(["dip_medium_phiG0.2"], [base], preset, pair)
     if not rel:
@@ -800,20 +822,21 @@ def claim_dilatancy(preset, pair):
     for phi, folder in DILATANCY_SERIES:
         pa, _ = measured([folder], preset, pair)
         keep = shared & set(pa)
-        # a φ_g whose points would leave L = 0 or fewer than two L > 0
-        # is left out
-        if 0.0 in keep and len([v for v in keep if v > 0]) >= 2:
+        # a φ_g whose points would leave L = 0 or fewer than two L
+        # between 0 and the largest is left out
+        if 0.0 in keep and len([v for v in keep if 0 < v < max(keep)]) >= 2:
             shared = keep
             curves.append((phi, folder, pa))
     if not curves:
         return text, verdict, None
     shared = sorted(shared)
     inner = [v for v in shared if v > 0]
-    depth = [min(p0[v] for v in inner) / p0[0.0]]
-    series, change, moving = ["0 %.3f" % depth[0]], [], []
-    for phi, folder, pa in curves:
-        depth.append(min(pa[v] for v in inner) / pa[0.0])
-        series.append("%s %.3f" % (phi, depth[-1]))
+    normalised, dips, change, moving = [], [], [], []
+    for phi, folder, pa in [("0", base, p0)] + curves:
+        normalised.append((phi, min(pa[v] for v in inner) / pa[0.0]))
+        dips.append((phi, _depth(pa, {}, shared)))
+        if folder == base:
+            continue
         r = [pa[v] / p0[v] - 1 for v in shared]
         change.append("%s %s … %s %%" % (phi, _signed(100 * min(r)),
                                          _signed(100 * max(r))))
@@ -821,16 +844,25 @@ def claim_dilatancy(preset, pair):
         if still:
             moving.append("φ_g = %s at L = %s d" % (
                 phi, ", ".join("%g" % v for v in still)))
-    deeper = all(b < a for a, b in zip(depth, depth[1:]))
-    text += ("; over L = %s d: against φ_g = 0 %s; min Q̂(L)/Q̂(0) along "
-             "φ_g: %s" % (", ".join("%g" % v for v in shared),
-                          ", ".join(change), ", ".join(series)))
+    top = shared[-1]
+    text += ("; over L = %s d: against φ_g = 0 %s; min Q̂(L)/Q̂(%g) along "
+             "φ_g: %s; min Q̂(L)/Q̂(0): %s" % (
+                 ", ".join("%g" % v for v in shared), ", ".join(change), top,
+                 ", ".join("%s %.3f at %g d" % (phi, d[1], d[0])
+                           for phi, d in dips),
+                 ", ".join("%s %.3f" % n for n in normalised)))
     if moving:
         text += " (not steady: %s)" % "; ".join(moving)
-    verdict = "%s on the factor, %s on the normalised dip (%s)" % (
-        verdict, "agree" if deeper else "disagree",
-        "deeper as φ_g grows" if deeper else "not deeper at each step")
-    return text, verdict, None
+    gone = [phi for phi, d in dips if d[1] >= 1 - DIP_DEPTH]
+    deeper = all(b[1] < a[1] for a, b in zip(normalised, normalised[1:]))
+    verdict = ("%s on the factor, %s on the dip (%s), %s on the normalised "
+               "dip (%s)" % (
+                   verdict, "disagree" if gone else "agree",
+                   "none at φ_g = %s" % ", ".join(gone) if gone
+                   else "at every φ_g", "agree" if deeper else "disagree",
+                   "deeper as φ_g grows" if deeper
+                   else "not deeper at each step"))
+    return text, verdict, DILATANCY_NOTE + DILATANCY_SIGN_NOTE
 
 
 #: the nonlocal curves (A, sweep folder), flowing starts
@@ -931,17 +963,13 @@ CLAIMS = [
      "makes the slow cells jitter: at N = 96 the same mesh gives −22.9 % "
      "with PISO and −4.9 % with 4 outer iterations; with converged steps "
      "F = 1/30 raises Q̂ by about 8 % (docs/numerics.md \"Session 15\")."),
-    ("Dilatancy φ_g = 0.2 lowers Q̂ by about 20 %", "−20 %",
-     claim_dilatancy,
+    ("Dilatancy φ_g = 0.2 lowers Q̂ by about 20 %; the dip stays at every "
+     "φ_g, and Q̂(L)/Q̂(0) dips deeper as φ_g grows", "−20 %; a dip at "
+     "φ_g = 0.1, 0.2, 0.4; deeper normalised dip", claim_dilatancy,
      ("standard: +4.2 % (49.52 against 47.52 at L = 18.75 d); between "
       "the grid limits +0.5 ± 2.1 %; the paper's sign "
       "(`divergenceSign paper`, graded8): the run compacts the lip and the "
-      "guard stops it at t = 0.66", "disagree"),
-     "The paper's source ∇·u = +(1/ρ)Dρ/Dt has the sign opposite to mass "
-     "conservation; siloFoam's default conserves grain mass, and the "
-     "paper's form destroys grains (60 % of the outflow per time unit, "
-     "docs/numerics.md \"The paper's sign\"). What the paper's code did "
-     "with its density cannot be reproduced from its text."),
+      "guard stops it at t = 0.66", "disagree"), DILATANCY_SIGN_NOTE),
     ("Nonlocal A = 0.5 gives about half the flow rate, with a weaker dip",
      "×0.5, shallower dip", claim_nonlocal,
      ("standard, g = 0 on walls: −14 % (40.77), between the grid limits "

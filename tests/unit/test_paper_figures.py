@@ -259,20 +259,21 @@ def test_extension_claims_measured(tmp_path, monkeypatch):
 
 
 def test_dilatancy_along_phi_g(tmp_path, monkeypatch):
-    """With L = 0 in the curves, the dilatancy row adds the paper's
-    trend along φ_g: Q̂(L)/Q̂(0) dips deeper as φ_g grows, over the
-    separations the φ_g's share; a φ_g without L = 0 is left out, and the
-    verdict turns when one step is not deeper."""
+    """With L = 0 in the curves, the dilatancy row adds the paper's two
+    claims along φ_g over the separations the φ_g's share: a dip at every
+    φ_g, and Q̂(L)/Q̂(0) dipping deeper as φ_g grows. A φ_g without L = 0
+    is left out; each verdict turns with its numbers."""
     import shutil
     monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
     top = str(tmp_path)
     _write(top, "accurate", "dip_medium", "separation",
            {0.0: 100.0, 4.6875: 60.0, 9.375: 58.0, 42.1875: 64.0})
-    # 0.2: -20 % at L = 0, -10 % … -10.3 % elsewhere; dip 52/80 = 0.650
+    # 0.2: -20 % at L = 0, -10 % … -10.3 % elsewhere; dip 52/57.6 = 0.903,
+    # normalised 52/80 = 0.650
     _write(top, "accurate", "dip_medium_phiG0.2", "separation",
            {0.0: 80.0, 4.6875: 54.0, 9.375: 52.0, 42.1875: 57.6},
            moving=(4.6875,))
-    # 0.4: dip 40/60 = 0.667, shallower than 0.2's
+    # 0.4: normalised 40/60 = 0.667, shallower than 0.2's
     _write(top, "accurate", "dip_medium_phiG0.4", "separation",
            {0.0: 60.0, 4.6875: 41.0, 9.375: 40.0, 42.1875: 45.0})
     # 0.1 has no L = 0: left out
@@ -282,23 +283,31 @@ def test_dilatancy_along_phi_g(tmp_path, monkeypatch):
     assert text.startswith("φ_g = 0.2 against φ_g = 0: −20.0 % at L = 0 d, "
                            "−10.0 % at L = 4.6875 d"), text
     assert "; over L = 0, 4.6875, 9.375, 42.1875 d: against φ_g = 0 " \
-        "0.2 −20.0 … −10.0 %, 0.4 −40.0 … −29.7 %; min Q̂(L)/Q̂(0) along " \
-        "φ_g: 0 0.580, 0.2 0.650, 0.4 0.667 (not steady: φ_g = 0.2 at " \
-        "L = 4.6875 d)" in text, text
-    assert verdict == "disagree on the factor, disagree on the normalised " \
-        "dip (not deeper at each step)"
-    # deeper at each step: 0.2 dips to 0.55, 0.4 to 0.50
-    for phi, qs in (("0.2", {0.0: 100.0, 4.6875: 58.0, 9.375: 55.0,
-                             42.1875: 62.0}),
-                    ("0.4", {0.0: 100.0, 4.6875: 52.0, 9.375: 50.0,
-                             42.1875: 60.0})):
+        "0.2 −20.0 … −10.0 %, 0.4 −40.0 … −29.7 %; min Q̂(L)/Q̂(42.1875) " \
+        "along φ_g: 0 0.906 at 9.375 d, 0.2 0.903 at 9.375 d, 0.4 0.889 " \
+        "at 9.375 d; min Q̂(L)/Q̂(0): 0 0.580, 0.2 0.650, 0.4 0.667 " \
+        "(not steady: φ_g = 0.2 at L = 4.6875 d)" in text, text
+    assert verdict == "disagree on the factor, agree on the dip (at every " \
+        "φ_g), disagree on the normalised dip (not deeper at each step)"
+
+    def rewrite(phi, qs):
         shutil.rmtree(os.path.join(top, "accurate", "dip_medium_phiG" + phi))
         _write(top, "accurate", "dip_medium_phiG" + phi, "separation", qs)
+    # deeper at each step: normalised 0.55 at 0.2, 0.50 at 0.4
+    rewrite("0.2", {0.0: 100.0, 4.6875: 58.0, 9.375: 55.0, 42.1875: 62.0})
+    rewrite("0.4", {0.0: 100.0, 4.6875: 52.0, 9.375: 50.0, 42.1875: 60.0})
     text, verdict, _ = figs.claim_dilatancy("accurate", None)
-    assert "along φ_g: 0 0.580, 0.2 0.550, 0.4 0.500" in text, text
+    assert "min Q̂(L)/Q̂(0): 0 0.580, 0.2 0.550, 0.4 0.500" in text, text
     assert "not steady" not in text
-    assert verdict == "disagree on the factor, agree on the normalised " \
-        "dip (deeper as φ_g grows)"
+    assert verdict == "disagree on the factor, agree on the dip (at every " \
+        "φ_g), agree on the normalised dip (deeper as φ_g grows)"
+    # no dip at 0.4: its minimum 61/61.5 is within DIP_DEPTH of Q̂(42.19)
+    rewrite("0.4", {0.0: 100.0, 4.6875: 62.0, 9.375: 61.0, 42.1875: 61.5})
+    text, verdict, _ = figs.claim_dilatancy("accurate", None)
+    assert "0.4 0.992 at 9.375 d;" in text, text
+    assert verdict == "disagree on the factor, disagree on the dip (none " \
+        "at φ_g = 0.4), disagree on the normalised dip (not deeper at " \
+        "each step)"
 
 
 def test_wall_friction_claim_along_F(tmp_path, monkeypatch):
