@@ -778,6 +778,33 @@ def claim_wall_friction(preset, pair):
     return "; ".join(dips + against), verdict, WALL_FRICTION_NOTE
 
 
+def _along(series, values, usable, preset, pair):
+    """The curves of series ((label, folder), in order) measured at the
+    separations values: each is taken while usable(the separations shared
+    so far and its own) holds. (The separations the taken curves share,
+    sorted; [(label, folder, points)])."""
+    shared, curves = set(values), []
+    for label, folder in series:
+        p, _ = measured([folder], preset, pair)
+        keep = shared & set(p)
+        if usable(keep):
+            shared = keep
+            curves.append((label, folder, p))
+    return sorted(shared), curves
+
+
+def _not_steady(name, curves, values, preset):
+    """'name = label at L = … d' for each curve's points among values that
+    are not steady."""
+    out = []
+    for label, folder, _ in curves:
+        still = sorted(set(values) & unsteady([folder], preset))
+        if still:
+            out.append("%s = %s at L = %s d" % (
+                name, label, ", ".join("%g" % v for v in still)))
+    return out
+
+
 #: why the paper's dilatancy cannot be matched: its sign
 DILATANCY_SIGN_NOTE = (
     "The paper's source ∇·u = +(1/ρ)Dρ/Dt has the sign opposite to mass "
@@ -818,20 +845,15 @@ def claim_dilatancy(preset, pair):
     text = "φ_g = 0.2 against φ_g = 0: " + _percent(rel)
     verdict = "agree" if ok else "disagree"
     p0, _ = measured([base], preset, pair)
-    shared, curves = set(p0), []
-    for phi, folder in DILATANCY_SERIES:
-        pa, _ = measured([folder], preset, pair)
-        keep = shared & set(pa)
-        # a φ_g whose points would leave L = 0 or fewer than two L
-        # between 0 and the largest is left out
-        if 0.0 in keep and len([v for v in keep if 0 < v < max(keep)]) >= 2:
-            shared = keep
-            curves.append((phi, folder, pa))
+    # a φ_g whose points would leave L = 0 or fewer than two L between 0
+    # and the largest is left out
+    shared, curves = _along(
+        DILATANCY_SERIES, p0, lambda keep: 0.0 in keep and len(
+            [v for v in keep if 0 < v < max(keep)]) >= 2, preset, pair)
     if not curves:
         return text, verdict, None
-    shared = sorted(shared)
     inner = [v for v in shared if v > 0]
-    normalised, dips, change, moving = [], [], [], []
+    normalised, dips, change = [], [], []
     for phi, folder, pa in [("0", base, p0)] + curves:
         normalised.append((phi, min(pa[v] for v in inner) / pa[0.0]))
         dips.append((phi, _depth(pa, {}, shared)))
@@ -840,10 +862,7 @@ def claim_dilatancy(preset, pair):
         r = [pa[v] / p0[v] - 1 for v in shared]
         change.append("%s %s … %s %%" % (phi, _signed(100 * min(r)),
                                          _signed(100 * max(r))))
-        still = sorted(set(shared) & unsteady([folder], preset))
-        if still:
-            moving.append("φ_g = %s at L = %s d" % (
-                phi, ", ".join("%g" % v for v in still)))
+    moving = _not_steady("φ_g", curves, shared, preset)
     top = shared[-1]
     text += ("; over L = %s d: against φ_g = 0 %s; min Q̂(L)/Q̂(%g) along "
              "φ_g: %s; min Q̂(L)/Q̂(0): %s" % (
@@ -897,26 +916,17 @@ def claim_nonlocal(preset, pair):
         # the same depth along A, over the separations the A's share with
         # μ(I) and A = 0.5; an A whose points would leave fewer than two
         # inner ones (or drop the largest L) is left out
-        shared, curves = set(common), []
-        for a, folder in NONLOCAL_SERIES:
-            pa, _ = measured([folder], preset, pair)
-            keep = shared & set(pa)
-            if common[-1] in keep and len(
-                    [v for v in keep if 0 < v < common[-1]]) >= 2:
-                shared = keep
-                curves.append((a, folder, pa))
-        shared = sorted(shared)
+        shared, curves = _along(
+            NONLOCAL_SERIES, common, lambda keep: common[-1] in keep and len(
+                [v for v in keep if 0 < v < common[-1]]) >= 2, preset, pair)
         inner_s = [v for v in shared if 0 < v < shared[-1]]
         if len(curves) > 1:
-            top, moving = shared[-1], []
+            top = shared[-1]
             series = ["0 %.3f" % (min(p0[v] for v in inner_s) / p0[top])]
             for a, folder, pa in curves:
                 series.append("%s %.3f" % (a, min(pa[v] for v in inner_s)
                                            / pa[top]))
-                still = sorted(set(shared) & unsteady([folder], preset))
-                if still:
-                    moving.append("A = %s at L = %s d" % (
-                        a, ", ".join("%g" % v for v in still)))
+            moving = _not_steady("A", curves, shared, preset)
             text += "; the same along A%s: %s" % (
                 "" if shared == common else " (over L = %s d)" % ", ".join(
                     "%g" % v for v in inner_s), ", ".join(series))
