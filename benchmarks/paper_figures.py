@@ -128,18 +128,22 @@ FIGURES = {
     "beverloo_additions": (BEV, "Beverloo with the extensions (paper Fig. "
                                 "beverloo_additions)", [
         ("mu(I)", ["beverloo"], SWEEP + " beverloo"),
-        # not run at accurate: with friction the single orifice at the
-        # tutorial's fill (140 d) still rises at t = 80, while fills of 100
-        # and 70 d are steady from t ~ 12 (docs/numerics.md "Session 16")
-        ("wall friction F = 1/30", ["beverloo_F0.0333"],
-         SWEEP + " beverloo --wall-friction 0.0333333333333"),
+        # with friction the single orifice filled to the tutorial's 140 d
+        # still rises at t = 80, filled to 70 d it is steady from t ~ 12
+        # (docs/numerics.md "Session 16"): filled to 70 d, from a flowing
+        # start as the nonlocal curves (fitted over t = 10 ... 16)
+        ("wall friction F = 1/30, fill 70 d",
+         ["beverloo_F0.0333_fill70_flowing6"],
+         SWEEP + " beverloo --wall-friction 0.0333333333333 --fill-height 70"
+         " --flowing-start 6"),
         ("dilatancy phi_g = 0.2", ["beverloo_phiG0.2"],
          SWEEP + " beverloo --phi-g 0.2"),
         ("nonlocal A = 0.5", ["beverloo_A0.5_flowing6"],
          SWEEP + " beverloo --nonlocal-A 0.5 --flowing-start 6"),
-        ("nonlocal + wall friction", ["beverloo_F0.0333_A0.5_flowing6"],
+        ("nonlocal + wall friction, fill 70 d",
+         ["beverloo_F0.0333_A0.5_fill70_flowing6"],
          SWEEP + " beverloo --nonlocal-A 0.5 --wall-friction 0.0333333333333"
-         " --flowing-start 6"),
+         " --fill-height 70 --flowing-start 6"),
         ("nonlocal + dilatancy", ["beverloo_phiG0.2_A0.5_flowing6"],
          SWEEP + " beverloo --nonlocal-A 0.5 --phi-g 0.2 --flowing-start 6")]),
 }
@@ -942,6 +946,119 @@ def claim_nonlocal(preset, pair):
         "(docs/numerics.md \"Session 16\").")
 
 
+#: the single-orifice curves of Fig. beverloo_additions: (name, sweep
+#: folder, the folder it is compared with)
+BEVERLOO_EXTENSIONS = [
+    ("nonlocal", "beverloo_A0.5_flowing6", "beverloo"),
+    ("dilatancy", "beverloo_phiG0.2", "beverloo"),
+    ("wall friction", "beverloo_F0.0333_fill70_flowing6", "beverloo"),
+    ("dilatancy with nonlocal", "beverloo_phiG0.2_A0.5_flowing6",
+     "beverloo_A0.5_flowing6"),
+    ("wall friction with nonlocal", "beverloo_F0.0333_A0.5_fill70_flowing6",
+     "beverloo_A0.5_flowing6")]
+
+
+def _beverloo_k(folder, preset):
+    """Beverloo's k (d) fitted to a single-orifice curve over W >= FIT_WMIN,
+    or None with fewer than three such widths."""
+    p = points([folder], preset)
+    W = np.array(sorted(w for w in p if w >= FIT_WMIN))
+    if len(W) < 3:
+        return None
+    return beverloo_fit(W, np.array([p[w] for w in W]))[2]
+
+
+def claim_beverloo_extensions(preset, pair):
+    """Fig. beverloo_additions: each extension's Q̂ against μ(I) (the
+    combined ones against nonlocal alone) at every width both curves have,
+    their Beverloo k, and the paper's four statements: nonlocal and
+    dilatancy lower Q̂, nonlocal the more; wall friction raises it at small
+    W (a smaller k); with nonlocal present, dilatancy and wall friction
+    lower Q̂, by less than without it."""
+    rel = {}
+    for name, folder, base in BEVERLOO_EXTENSIONS:
+        r = _relative([folder], [base], preset, pair)
+        if r:
+            rel[name] = r
+    if not rel:
+        return None
+
+    def share(name):
+        return np.mean([r for r, _ in rel[name].values()])
+
+    def widths(ws):
+        return ", ".join("%g" % w for w in sorted(ws))
+
+    def length(k):
+        return ("%.2f" % k).replace("-", "−")
+    parts, every = [], points(["beverloo"], preset)
+    for name, folder, base in BEVERLOO_EXTENSIONS:
+        if name not in rel:
+            continue
+        r = [rel[name][w][0] - 1 for w in sorted(rel[name])]
+        parts.append("%s %s … %s %%%s" % (
+            name, _signed(100 * min(r)), _signed(100 * max(r)),
+            "" if set(rel[name]) == set(every)
+            else " (W = %s d)" % widths(rel[name])))
+    text = ("against μ(I) (with nonlocal: against nonlocal alone) at W = "
+            "%s d: " % widths(every) + "; ".join(parts))
+    ks = [(name, _beverloo_k(folder, preset))
+          for name, folder in [("μ(I)", "beverloo")]
+          + [(n, f) for n, f, _ in BEVERLOO_EXTENSIONS]]
+    ks = dict((n, k) for n, k in ks if k is not None)
+    if len(ks) > 1:
+        text += "; k = " + ", ".join("%s %s d" % (n, length(k))
+                                     for n, k in ks.items())
+    moving = []
+    for name, folder, _ in BEVERLOO_EXTENSIONS:
+        still = sorted(set(rel.get(name, ())) & unsteady([folder], preset))
+        if still:
+            moving.append("%s at W = %s d" % (
+                name, ", ".join("%g" % w for w in still)))
+    if moving:
+        text += " (not steady: %s)" % "; ".join(moving)
+    verdicts = []
+    lower = [n for n in ("nonlocal", "dilatancy") if n in rel]
+    if lower:
+        ok = all(r < 1 for n in lower for r, _ in rel[n].values())
+        verdicts.append("%s on the decrease (%s)" % (
+            "agree" if ok else "disagree", " and ".join(lower)))
+    if len(lower) == 2:
+        ok = share("nonlocal") < share("dilatancy")
+        verdicts.append("%s on nonlocal the stronger (mean %s against "
+                        "%s %%)" % ("agree" if ok else "disagree",
+                                    _signed(100 * (share("nonlocal") - 1)),
+                                    _signed(100 * (share("dilatancy") - 1))))
+    if "wall friction" in rel and "wall friction" in ks and "μ(I)" in ks:
+        narrow = rel["wall friction"][min(rel["wall friction"])][0]
+        ok = narrow > 1 and ks["wall friction"] < ks["μ(I)"]
+        verdicts.append("%s on wall friction at small W (%s %% at W = %g "
+                        "d, k %s against %s d)" % (
+                            "agree" if ok else "disagree",
+                            _signed(100 * (narrow - 1)),
+                            min(rel["wall friction"]),
+                            length(ks["wall friction"]), length(ks["μ(I)"])))
+    for alone in ("dilatancy", "wall friction"):
+        both = alone + " with nonlocal"
+        if alone in rel and both in rel:
+            ok = share(alone) < share(both) < 1
+            verdicts.append("%s on %s with nonlocal (mean %s against %s %% "
+                            "without)" % (
+                                "agree" if ok else "disagree", alone,
+                                _signed(100 * (share(both) - 1)),
+                                _signed(100 * (share(alone) - 1))))
+    return text, ", ".join(verdicts), BEVERLOO_EXTENSIONS_NOTE
+
+
+#: the Beverloo extensions row's note where its sweeps were measured
+BEVERLOO_EXTENSIONS_NOTE = (
+    "The wall-friction curves are filled to 70 d, from a flowing start "
+    "(filled to 140 d the single orifice with friction still speeds up at "
+    "t = 80; filled to 70 or 100 d it gives the same Q̂ from t ≈ 12, "
+    "docs/numerics.md \"Session 16\"); the others are filled to 140 d, "
+    "where without friction the fill does not change Q̂.")
+
+
 #: The paper's claims: (claim, the paper's number, measurement at the
 #: chosen preset or None, (ours, verdict, reason) from the standard-preset
 #: studies of docs/ where the preset has no sweep, the reason of a
@@ -955,6 +1072,19 @@ CLAIMS = [
      "the lip resolved (graded meshes, harmonic face viscosity) k falls "
      "to a few tenths of d. The paper's 1.92 d is 3.3 cells of its grid "
      "(Δx = 0.59 d)."),
+    ("Beverloo with the extensions (single orifice): nonlocal A = 0.5 and "
+     "dilatancy φ_g = 0.2 lower Q̂, nonlocal the more; wall friction F = "
+     "1/30 raises it at small W (a smaller k); with nonlocal present, "
+     "dilatancy and wall friction lower Q̂ by less than without it",
+     "no numbers (Fig. beverloo_additions's points)",
+     claim_beverloo_extensions,
+     ("standard (W = 7–14 d, docs/figures/README.md): nonlocal −13.5 … "
+      "−13.2 %, dilatancy −3.8 … +5.4 %, wall friction −51.8 … −28.1 % "
+      "(k −1.99 against 1.85 d); with nonlocal: dilatancy +24.1 … "
+      "+33.8 %, wall friction −31.1 … −9.2 %", "not determined: the "
+      "standard preset's PISO steps make the friction sink jitter"),
+     "The standard preset's wall friction is its PISO steps' (see the "
+     "wall-friction row)."),
     ("The dip appears for medium and high friction, not for low",
      "low: monotone; medium and high: a minimum near L ≈ 5–10 d",
      claim_dip_friction,

@@ -59,6 +59,12 @@ def test_curve_windows():
     assert "--fill-height 70 --flowing-start 6" in " ".join(
         figs.sweeps([F15])[F15])
     assert figs.WINDOWS[F15] == (18.0, 26.0)
+    # the single orifice with friction: filled to 70 d, a flowing start
+    for folder in ("beverloo_F0.0333_fill70_flowing6",
+                   "beverloo_F0.0333_A0.5_fill70_flowing6"):
+        assert "--fill-height 70 --flowing-start 6" in " ".join(
+            figs.sweeps([folder])[folder])
+        assert figs.WINDOWS[folder] == (10.0, 16.0)
 
 
 def test_a_case_fitted_over_another_window_is_refused(tmp_path,
@@ -351,6 +357,72 @@ def test_wall_friction_claim_along_F(tmp_path, monkeypatch):
            {0.0: 120.0, 9.375: 66.0, 18.75: 68.0, 42.1875: 75.0})
     assert figs.claim_wall_friction("accurate", None)[1] == \
         "disagree on the dip, agree on the large-L value"
+
+
+def test_beverloo_extensions_claim(tmp_path, monkeypatch):
+    """Fig. beverloo_additions's row: each extension against μ(I), the
+    combined ones against nonlocal alone, their k, and the paper's four
+    statements, each verdict turning with its numbers."""
+    import shutil
+    monkeypatch.setattr(figs, "SWEEPS", str(tmp_path))
+    top = str(tmp_path)
+    W = (4.6875, 9.375, 14.0625, 18.75)
+
+    def curve(folder, q, moving=()):
+        shutil.rmtree(os.path.join(top, "accurate", folder),
+                      ignore_errors=True)
+        _write(top, "accurate", folder, "orificeWidth",
+               {w: q(w) for w in W}, moving=moving)
+
+    def mu(w):
+        return 1.15 * (w - 0.2) ** 1.5
+
+    def nonlocal_(w):
+        return 0.9 * mu(w)
+    curve("beverloo", mu)
+    assert figs.claim_beverloo_extensions("accurate", None) is None
+    curve("beverloo_A0.5_flowing6", nonlocal_)
+    curve("beverloo_phiG0.2", lambda w: 0.95 * mu(w), moving=(18.75,))
+    # friction: k = -0.5 d, +8.1 % at the narrowest W, -8.1 % at the widest
+    curve("beverloo_F0.0333_fill70_flowing6", lambda w: (w + 0.5) ** 1.5)
+    curve("beverloo_phiG0.2_A0.5_flowing6", lambda w: 0.97 * nonlocal_(w))
+    curve("beverloo_F0.0333_A0.5_fill70_flowing6",
+          lambda w: 0.99 * nonlocal_(w))
+    text, verdict, _ = figs.claim_beverloo_extensions("accurate", None)
+    assert text.startswith(
+        "against μ(I) (with nonlocal: against nonlocal alone) at W = "
+        "4.6875, 9.375, 14.0625, 18.75 d: nonlocal −10.0 … −10.0 %; "
+        "dilatancy −5.0 … −5.0 %; wall friction −8.1 … +8.1 %; "), text
+    assert "; k = μ(I) 0.20 d, nonlocal 0.20 d, dilatancy 0.20 d, wall " \
+        "friction −0.50 d," in text, text
+    assert text.endswith("(not steady: dilatancy at W = 18.75 d)"), text
+    F = figs._relative(["beverloo_F0.0333_fill70_flowing6"], ["beverloo"],
+                       "accurate", None)
+    mean_F = sum(r for r, _ in F.values()) / len(F) - 1
+    assert verdict == (
+        "agree on the decrease (nonlocal and dilatancy), agree on nonlocal "
+        "the stronger (mean −10.0 against −5.0 %), agree on wall friction "
+        "at small W (+8.1 % at W = 4.6875 d, k −0.50 against 0.20 d), "
+        "agree on dilatancy with nonlocal (mean −3.0 against −5.0 % "
+        "without), " + ("agree" if mean_F < -0.01 else "disagree")
+        + " on wall friction with nonlocal (mean −1.0 against "
+        + figs._signed(100 * mean_F) + " % without)"), verdict
+    # each statement turns: dilatancy raises Q̂ at one width and is the
+    # stronger; friction lowers Q̂ at the narrowest W; with nonlocal,
+    # dilatancy lowers it more than without
+    curve("beverloo_phiG0.2", lambda w: (1.02 if w == 9.375 else 0.8)
+          * mu(w))
+    curve("beverloo_F0.0333_fill70_flowing6", lambda w: 0.9 * mu(w))
+    curve("beverloo_phiG0.2_A0.5_flowing6", lambda w: 0.7 * nonlocal_(w))
+    text, verdict, _ = figs.claim_beverloo_extensions("accurate", None)
+    assert "not steady" not in text
+    assert verdict == (
+        "disagree on the decrease (nonlocal and dilatancy), disagree on "
+        "nonlocal the stronger (mean −10.0 against −14.5 %), disagree on "
+        "wall friction at small W (−10.0 % at W = 4.6875 d, k 0.20 against "
+        "0.20 d), disagree on dilatancy with nonlocal (mean −30.0 against "
+        "−14.5 % without), agree on wall friction with nonlocal (mean −1.0 "
+        "against −10.0 % without)"), verdict
 
 
 def test_results_file_keeps_the_cases(tmp_path, monkeypatch):
