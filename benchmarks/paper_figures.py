@@ -131,7 +131,15 @@ FIGURES = {
         # with friction the single orifice filled to the tutorial's 140 d
         # still rises at t = 80, filled to 70 d it is steady from t ~ 12
         # (docs/numerics.md "Session 16"): filled to 70 d, from a flowing
-        # start as the nonlocal curves (fitted over t = 10 ... 16)
+        # start as the nonlocal curves (fitted over t = 10 ... 16), and
+        # compared with the curves without friction filled to 70 d, fitted
+        # over the same window (the fill changes Q-hat by a few per cent,
+        # "Session 26")
+        ("mu(I), fill 70 d", ["beverloo_fill70"],
+         SWEEP + " beverloo --fill-height 70 --skip 10"),
+        ("nonlocal A = 0.5, fill 70 d", ["beverloo_A0.5_fill70_flowing6"],
+         SWEEP + " beverloo --nonlocal-A 0.5 --fill-height 70"
+         " --flowing-start 6"),
         ("wall friction F = 1/30, fill 70 d",
          ["beverloo_F0.0333_fill70_flowing6"],
          SWEEP + " beverloo --wall-friction 0.0333333333333 --fill-height 70"
@@ -947,15 +955,19 @@ def claim_nonlocal(preset, pair):
 
 
 #: the single-orifice curves of Fig. beverloo_additions: (name, sweep
-#: folder, the folder it is compared with)
+#: folder, the folder it is compared with: μ(I), or nonlocal alone, at the
+#: same fill)
 BEVERLOO_EXTENSIONS = [
     ("nonlocal", "beverloo_A0.5_flowing6", "beverloo"),
     ("dilatancy", "beverloo_phiG0.2", "beverloo"),
-    ("wall friction", "beverloo_F0.0333_fill70_flowing6", "beverloo"),
+    ("wall friction", "beverloo_F0.0333_fill70_flowing6", "beverloo_fill70"),
     ("dilatancy with nonlocal", "beverloo_phiG0.2_A0.5_flowing6",
      "beverloo_A0.5_flowing6"),
     ("wall friction with nonlocal", "beverloo_F0.0333_A0.5_fill70_flowing6",
-     "beverloo_A0.5_flowing6")]
+     "beverloo_A0.5_fill70_flowing6")]
+#: the curves the extensions are compared with: {folder: name}
+BEVERLOO_BASES = {"beverloo": "μ(I)", "beverloo_fill70": "μ(I) filled to 70 d",
+                  "beverloo_A0.5_fill70_flowing6": "nonlocal filled to 70 d"}
 
 
 def _beverloo_k(folder, preset):
@@ -970,8 +982,9 @@ def _beverloo_k(folder, preset):
 
 def claim_beverloo_extensions(preset, pair):
     """Fig. beverloo_additions: each extension's Q̂ against μ(I) (the
-    combined ones against nonlocal alone) at every width both curves have,
-    their Beverloo k, and the paper's four statements: nonlocal and
+    combined ones against nonlocal alone; the wall-friction ones against
+    the curve without friction at their fill) at every width both curves
+    have, their Beverloo k, and the paper's four statements: nonlocal and
     dilatancy lower Q̂, nonlocal the more; wall friction raises it at small
     W (a smaller k); with nonlocal present, dilatancy and wall friction
     lower Q̂, by less than without it."""
@@ -1000,15 +1013,16 @@ def claim_beverloo_extensions(preset, pair):
             name, _signed(100 * min(r)), _signed(100 * max(r)),
             "" if set(rel[name]) == set(every)
             else " (W = %s d)" % widths(rel[name])))
-    text = ("against μ(I) (with nonlocal: against nonlocal alone) at W = "
-            "%s d: " % widths(every) + "; ".join(parts))
-    ks = [(name, _beverloo_k(folder, preset))
-          for name, folder in [("μ(I)", "beverloo")]
-          + [(n, f) for n, f, _ in BEVERLOO_EXTENSIONS]]
-    ks = dict((n, k) for n, k in ks if k is not None)
+    text = ("against μ(I) (with nonlocal: against nonlocal alone; with "
+            "wall friction: without it at the same fill) at W = %s d: "
+            % widths(every) + "; ".join(parts))
+    names = dict(BEVERLOO_BASES)
+    names.update((f, n) for n, f, _ in BEVERLOO_EXTENSIONS)
+    ks = {f: _beverloo_k(f, preset) for f in names}
+    ks = {f: k for f, k in ks.items() if k is not None}
     if len(ks) > 1:
-        text += "; k = " + ", ".join("%s %s d" % (n, length(k))
-                                     for n, k in ks.items())
+        text += "; k = " + ", ".join("%s %s d" % (names[f], length(k))
+                                     for f, k in ks.items())
     moving = []
     for name, folder, _ in BEVERLOO_EXTENSIONS:
         still = sorted(set(rel.get(name, ())) & unsteady([folder], preset))
@@ -1029,15 +1043,16 @@ def claim_beverloo_extensions(preset, pair):
                         "%s %%)" % ("agree" if ok else "disagree",
                                     _signed(100 * (share("nonlocal") - 1)),
                                     _signed(100 * (share("dilatancy") - 1))))
-    if "wall friction" in rel and "wall friction" in ks and "μ(I)" in ks:
+    _, friction, without = BEVERLOO_EXTENSIONS[2]
+    if "wall friction" in rel and friction in ks and without in ks:
         narrow = rel["wall friction"][min(rel["wall friction"])][0]
-        ok = narrow > 1 and ks["wall friction"] < ks["μ(I)"]
+        ok = narrow > 1 and ks[friction] < ks[without]
         verdicts.append("%s on wall friction at small W (%s %% at W = %g "
                         "d, k %s against %s d)" % (
                             "agree" if ok else "disagree",
                             _signed(100 * (narrow - 1)),
                             min(rel["wall friction"]),
-                            length(ks["wall friction"]), length(ks["μ(I)"])))
+                            length(ks[friction]), length(ks[without])))
     for alone in ("dilatancy", "wall friction"):
         both = alone + " with nonlocal"
         if alone in rel and both in rel:
@@ -1055,8 +1070,9 @@ BEVERLOO_EXTENSIONS_NOTE = (
     "The wall-friction curves are filled to 70 d, from a flowing start "
     "(filled to 140 d the single orifice with friction still speeds up at "
     "t = 80; filled to 70 or 100 d it gives the same Q̂ from t ≈ 12, "
-    "docs/numerics.md \"Session 16\"); the others are filled to 140 d, "
-    "where without friction the fill does not change Q̂.")
+    "docs/numerics.md \"Session 16\") and compared with the curves "
+    "without friction filled to 70 d, fitted over the same t = 10 … 16; "
+    "the others are filled to the tutorial's 140 d.")
 
 
 #: The paper's claims: (claim, the paper's number, measurement at the

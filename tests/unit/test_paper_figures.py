@@ -65,6 +65,9 @@ def test_curve_windows():
         assert "--fill-height 70 --flowing-start 6" in " ".join(
             figs.sweeps([folder])[folder])
         assert figs.WINDOWS[folder] == (10.0, 16.0)
+    # and the curves they are compared with, over the same window
+    assert figs.WINDOWS["beverloo_fill70"] == (10.0, 16.0)
+    assert figs.WINDOWS["beverloo_A0.5_fill70_flowing6"] == (10.0, 16.0)
 
 
 def test_a_case_fitted_over_another_window_is_refused(tmp_path,
@@ -381,6 +384,10 @@ def test_beverloo_extensions_claim(tmp_path, monkeypatch):
         return 0.9 * mu(w)
     curve("beverloo", mu)
     assert figs.claim_beverloo_extensions("accurate", None) is None
+    # the wall-friction curves' bases, at their fill of 70 d: without
+    # friction the same here
+    curve("beverloo_fill70", mu)
+    curve("beverloo_A0.5_fill70_flowing6", nonlocal_)
     curve("beverloo_A0.5_flowing6", nonlocal_)
     curve("beverloo_phiG0.2", lambda w: 0.95 * mu(w), moving=(18.75,))
     # friction: k = -0.5 d, +8.1 % at the narrowest W, -8.1 % at the widest
@@ -390,14 +397,16 @@ def test_beverloo_extensions_claim(tmp_path, monkeypatch):
           lambda w: 0.99 * nonlocal_(w))
     text, verdict, _ = figs.claim_beverloo_extensions("accurate", None)
     assert text.startswith(
-        "against μ(I) (with nonlocal: against nonlocal alone) at W = "
-        "4.6875, 9.375, 14.0625, 18.75 d: nonlocal −10.0 … −10.0 %; "
-        "dilatancy −5.0 … −5.0 %; wall friction −8.1 … +8.1 %; "), text
-    assert "; k = μ(I) 0.20 d, nonlocal 0.20 d, dilatancy 0.20 d, wall " \
-        "friction −0.50 d," in text, text
+        "against μ(I) (with nonlocal: against nonlocal alone; with wall "
+        "friction: without it at the same fill) at W = 4.6875, 9.375, "
+        "14.0625, 18.75 d: nonlocal −10.0 … −10.0 %; dilatancy −5.0 … "
+        "−5.0 %; wall friction −8.1 … +8.1 %; "), text
+    assert "; k = μ(I) 0.20 d, μ(I) filled to 70 d 0.20 d, nonlocal filled " \
+        "to 70 d 0.20 d, nonlocal 0.20 d, dilatancy 0.20 d, wall friction " \
+        "−0.50 d," in text, text
     assert text.endswith("(not steady: dilatancy at W = 18.75 d)"), text
-    F = figs._relative(["beverloo_F0.0333_fill70_flowing6"], ["beverloo"],
-                       "accurate", None)
+    F = figs._relative(["beverloo_F0.0333_fill70_flowing6"],
+                       ["beverloo_fill70"], "accurate", None)
     mean_F = sum(r for r, _ in F.values()) / len(F) - 1
     assert verdict == (
         "agree on the decrease (nonlocal and dilatancy), agree on nonlocal "
@@ -408,10 +417,12 @@ def test_beverloo_extensions_claim(tmp_path, monkeypatch):
         + " on wall friction with nonlocal (mean −1.0 against "
         + figs._signed(100 * mean_F) + " % without)"), verdict
     # each statement turns: dilatancy raises Q̂ at one width and is the
-    # stronger; friction lowers Q̂ at the narrowest W; with nonlocal,
-    # dilatancy lowers it more than without
+    # stronger; friction lowers Q̂ at the narrowest W (against μ(I) at its
+    # own fill, 5 % faster than at 140 d: -14.3 %, not -10 %); with
+    # nonlocal, dilatancy lowers it more than without
     curve("beverloo_phiG0.2", lambda w: (1.02 if w == 9.375 else 0.8)
           * mu(w))
+    curve("beverloo_fill70", lambda w: 1.05 * mu(w))
     curve("beverloo_F0.0333_fill70_flowing6", lambda w: 0.9 * mu(w))
     curve("beverloo_phiG0.2_A0.5_flowing6", lambda w: 0.7 * nonlocal_(w))
     text, verdict, _ = figs.claim_beverloo_extensions("accurate", None)
@@ -419,10 +430,10 @@ def test_beverloo_extensions_claim(tmp_path, monkeypatch):
     assert verdict == (
         "disagree on the decrease (nonlocal and dilatancy), disagree on "
         "nonlocal the stronger (mean −10.0 against −14.5 %), disagree on "
-        "wall friction at small W (−10.0 % at W = 4.6875 d, k 0.20 against "
+        "wall friction at small W (−14.3 % at W = 4.6875 d, k 0.20 against "
         "0.20 d), disagree on dilatancy with nonlocal (mean −30.0 against "
         "−14.5 % without), agree on wall friction with nonlocal (mean −1.0 "
-        "against −10.0 % without)"), verdict
+        "against −14.3 % without)"), verdict
 
 
 def test_results_file_keeps_the_cases(tmp_path, monkeypatch):
