@@ -986,8 +986,8 @@ def claim_beverloo_extensions(preset, pair):
     the curve without friction at their fill) at every width both curves
     have, their Beverloo k, and the paper's four statements: nonlocal and
     dilatancy lower Q̂, nonlocal the more; wall friction raises it at small
-    W (a smaller k); with nonlocal present, dilatancy and wall friction
-    lower Q̂, by less than without it."""
+    W and lowers it at large W (a smaller k); with nonlocal present,
+    dilatancy and wall friction lower Q̂, by less than without it."""
     rel = {}
     for name, folder, base in BEVERLOO_EXTENSIONS:
         r = _relative([folder], [base], preset, pair)
@@ -1045,14 +1045,17 @@ def claim_beverloo_extensions(preset, pair):
                                     _signed(100 * (share("dilatancy") - 1))))
     _, friction, without = BEVERLOO_EXTENSIONS[2]
     if "wall friction" in rel and friction in ks and without in ks:
-        narrow = rel["wall friction"][min(rel["wall friction"])][0]
-        ok = narrow > 1 and ks[friction] < ks[without]
-        verdicts.append("%s on wall friction at small W (%s %% at W = %g "
-                        "d, k %s against %s d)" % (
-                            "agree" if ok else "disagree",
-                            _signed(100 * (narrow - 1)),
-                            min(rel["wall friction"]),
-                            length(ks[friction]), length(ks[without])))
+        W = sorted(rel["wall friction"])
+        narrow, wide = (rel["wall friction"][w][0] for w in (W[0], W[-1]))
+        for ok, what in (
+                (narrow > 1, "at small W (%s %% at W = %g d)"
+                 % (_signed(100 * (narrow - 1)), W[0])),
+                (wide < 1, "at large W (%s %% at W = %g d)"
+                 % (_signed(100 * (wide - 1)), W[-1])),
+                (ks[friction] < ks[without], "on k (%s against %s d)"
+                 % (length(ks[friction]), length(ks[without])))):
+            verdicts.append("%s on wall friction %s" % (
+                "agree" if ok else "disagree", what))
     for alone in ("dilatancy", "wall friction"):
         both = alone + " with nonlocal"
         if alone in rel and both in rel:
@@ -1090,7 +1093,8 @@ CLAIMS = [
      "(Δx = 0.59 d)."),
     ("Beverloo with the extensions (single orifice): nonlocal A = 0.5 and "
      "dilatancy φ_g = 0.2 lower Q̂, nonlocal the more; wall friction F = "
-     "1/30 raises it at small W (a smaller k); with nonlocal present, "
+     "1/30 raises it at small W and lowers it at large W (a smaller k); "
+     "with nonlocal present, "
      "dilatancy and wall friction lower Q̂ by less than without it",
      "no numbers (Fig. beverloo_additions's points)",
      claim_beverloo_extensions,

@@ -411,29 +411,34 @@ def test_beverloo_extensions_claim(tmp_path, monkeypatch):
     assert verdict == (
         "agree on the decrease (nonlocal and dilatancy), agree on nonlocal "
         "the stronger (mean −10.0 against −5.0 %), agree on wall friction "
-        "at small W (+8.1 % at W = 4.6875 d, k −0.50 against 0.20 d), "
+        "at small W (+8.1 % at W = 4.6875 d), agree on wall friction at "
+        "large W (−8.1 % at W = 18.75 d), agree on wall friction on k "
+        "(−0.50 against 0.20 d), "
         "agree on dilatancy with nonlocal (mean −3.0 against −5.0 % "
         "without), " + ("agree" if mean_F < -0.01 else "disagree")
         + " on wall friction with nonlocal (mean −1.0 against "
         + figs._signed(100 * mean_F) + " % without)"), verdict
     # each statement turns: dilatancy raises Q̂ at one width and is the
-    # stronger; friction lowers Q̂ at the narrowest W (against μ(I) at its
-    # own fill, 5 % faster than at 140 d: -14.3 %, not -10 %); with
-    # nonlocal, dilatancy lowers it more than without
+    # stronger; friction lowers Q̂ at the narrowest W, raises it at the
+    # widest, with k = 1 d (against μ(I) at its own fill, 5 % faster than
+    # at 140 d); with nonlocal, dilatancy lowers it more than without
     curve("beverloo_phiG0.2", lambda w: (1.02 if w == 9.375 else 0.8)
           * mu(w))
     curve("beverloo_fill70", lambda w: 1.05 * mu(w))
-    curve("beverloo_F0.0333_fill70_flowing6", lambda w: 0.9 * mu(w))
+    curve("beverloo_F0.0333_fill70_flowing6",
+          lambda w: 1.35 * (w - 1.0) ** 1.5)
     curve("beverloo_phiG0.2_A0.5_flowing6", lambda w: 0.7 * nonlocal_(w))
     text, verdict, _ = figs.claim_beverloo_extensions("accurate", None)
     assert "not steady" not in text
     assert verdict == (
         "disagree on the decrease (nonlocal and dilatancy), disagree on "
         "nonlocal the stronger (mean −10.0 against −14.5 %), disagree on "
-        "wall friction at small W (−14.3 % at W = 4.6875 d, k 0.20 against "
-        "0.20 d), disagree on dilatancy with nonlocal (mean −30.0 against "
+        "wall friction at small W (−16.7 % at W = 4.6875 d), disagree on "
+        "wall friction at large W (+4.6 % at W = 18.75 d), disagree on wall "
+        "friction on k (1.00 against 0.20 d), disagree on dilatancy with "
+        "nonlocal (mean −30.0 against "
         "−14.5 % without), agree on wall friction with nonlocal (mean −1.0 "
-        "against −14.3 % without)"), verdict
+        "against −3.1 % without)"), verdict
 
 
 def test_results_file_keeps_the_cases(tmp_path, monkeypatch):
