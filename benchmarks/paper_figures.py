@@ -1075,7 +1075,14 @@ BEVERLOO_EXTENSIONS_NOTE = (
     "t = 80; filled to 70 or 100 d it gives the same Q̂ from t ≈ 12, "
     "docs/numerics.md \"Session 16\") and compared with the curves "
     "without friction filled to 70 d, fitted over the same t = 10 … 16; "
-    "the others are filled to the tutorial's 140 d.")
+    "the others are filled to the tutorial's 140 d. Without friction the "
+    "fill of 70 d runs 1.2–8.1 % faster than 140 d, the narrow orifices "
+    "the most: mostly the η_max = 1800 cap, under which more of a deeper "
+    "bulk is capped (at 5400: 1.3 %, fast, W = 4.69 d; \"Session 26\"). "
+    "Friction raises Q̂ at every width, as on the two-orifice silo: the "
+    "front and back walls carry part of the weight (\"Session 15\"). "
+    "Nonlocal fluidity's reduction, −13 % at the standard preset, shrinks "
+    "with the grid, as on the two-orifice silo.")
 
 
 #: The paper's claims: (claim, the paper's number, measurement at the
@@ -1094,8 +1101,8 @@ CLAIMS = [
     ("Beverloo with the extensions (single orifice): nonlocal A = 0.5 and "
      "dilatancy φ_g = 0.2 lower Q̂, nonlocal the more; wall friction F = "
      "1/30 raises it at small W and lowers it at large W (a smaller k); "
-     "with nonlocal present, "
-     "dilatancy and wall friction lower Q̂ by less than without it",
+     "with nonlocal present, dilatancy and wall friction lower Q̂ by less "
+     "than without it",
      "no numbers (Fig. beverloo_additions's points)",
      claim_beverloo_extensions,
      ("standard (W = 7–14 d, docs/figures/README.md): nonlocal −13.5 … "
