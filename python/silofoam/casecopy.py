@@ -15,6 +15,8 @@ import re
 import shutil
 import subprocess
 
+from .fitwindow import FitWindowError, check_window
+
 __all__ = ["time_dirs", "latest_time", "ascii_copy", "one_step",
            "CaseCopyError"]
 
@@ -112,8 +114,14 @@ def one_step(case, time, work):
 
 
 def window_times(case, skip, end=None):
-    """The written times t with skip <= t <= end (default: the latest)."""
+    """The written times t with skip <= t <= end (default: the latest);
+    a window before t = 0 or after the latest time is refused."""
     times = time_dirs(case)
+    if times:
+        try:
+            check_window(skip, end, float(times[-1]), "written time")
+        except FitWindowError as err:
+            raise CaseCopyError("%s: %s" % (case, err)) from None
     out = [t for t in times if float(t) >= skip - 1e-9
            and (end is None or float(t) <= end + 1e-9)]
     if not out:

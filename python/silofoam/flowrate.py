@@ -30,6 +30,7 @@ import sys
 import numpy as np
 
 from . import discretisation, silomesh
+from .fitwindow import FitWindowError, check_window
 from .foamdict import read
 
 PAPER_TIME_UNIT = math.sqrt(15.0)
@@ -115,6 +116,10 @@ def analyse(case, outlets, t_skip=PAPER_TIME_UNIT, t_end=None,
         err = np.abs(V[1:] + cum - V0) / abs(V0)
         balance = float(err.max()) if len(err) else 0.0
 
+    try:
+        check_window(t_skip, t_end, float(t[-1]), "logged sample")
+    except FitWindowError as err:
+        raise FlowRateError("%s: %s" % (case, err)) from None
     t_end = t[-1] if t_end is None else t_end
     win = (t >= t_skip) & (t <= t_end)
     if win.sum() < 4:

@@ -26,7 +26,7 @@ from .silomesh import read_silo_dict
 
 
 def zones(case, C, ratio, alpha):
-    geo = read_silo_dict(case)
+    geo = read_silo_dict(case, check_size=False)
     x, y = C[:, 0], C[:, 1]
     grain = alpha >= 0.5
     centres = [0.5 * (a + b) for _, a, b in geo.openings]

@@ -120,7 +120,7 @@ def sample_case(case, heights, time=None):
 
     Returns the geometry and {height: (x, v, alpha)}."""
     try:
-        geo = read_silo_dict(case)
+        geo = read_silo_dict(case, check_size=False)
     except GeometryError as err:
         raise KinematicError(str(err)) from None
     for h in heights:

@@ -92,6 +92,15 @@ from .foamdict import FoamDictError, parse, read
 __all__ = ["SiloGeometry", "GeometryError", "read_silo_dict", "write_case_dicts",
            "geometry_factor", "require_planar"]
 
+#: The mesh guard: silomesh refuses, before it writes or builds anything
+#: at scale, a mesh of more than MAX_CELLS cells or with a cell smaller
+#: than MIN_CELL_SIZE d (a typo such as 'orificeCells 10000000;' would
+#: otherwise have blockMesh fill the machine's memory).  siloDict's
+#: maxCells and minCellSize, or silomesh's --max-cells and
+#: --min-cell-size, move the limits.
+MAX_CELLS = 2e6
+MIN_CELL_SIZE = 0.01
+
 KEYS = {
     "siloWidth": "silo width (d)",
     "siloHeight": "silo height (d)",
@@ -126,6 +135,11 @@ KEYS = {
     "maxDeltaT": "the largest time step instead of the preset's or the "
                  "scheme's (converged and courant schemes; a smaller one, "
                  "for a time-step study)",
+    "maxCells": "the largest mesh silomesh writes (default %g cells; a "
+                "larger one is refused before anything is written)"
+                % MAX_CELLS,
+    "minCellSize": "the smallest cell silomesh writes (d; default %g)"
+                   % MIN_CELL_SIZE,
     "ddtFluxCorrection": "standard, full or none: the face flux's "
                          "time-derivative correction instead of the "
                          "scheme's (courant: none; a conical hopper: "
@@ -345,6 +359,38 @@ def _whole(value, what):
     return int(n)
 
 
+def _integral(value):
+    """An integral float (1e9, as a dictionary may write 1000000000) as
+    an int; anything else as it is."""
+    if isinstance(value, float) and math.isfinite(value) \
+            and value.is_integer():
+        return int(value)
+    return value
+
+
+def _round_up(x):
+    """x rounded up to two significant digits (a limit that admits x)."""
+    e = 10.0 ** (math.floor(math.log10(x)) - 1)
+    return math.ceil(x / e - 1e-9) * e
+
+
+def _round_down(x):
+    """x rounded down to one significant digit."""
+    e = 10.0 ** math.floor(math.log10(x))
+    return math.floor(x / e + 1e-9) * e
+
+
+class MeshLimits:
+    """The mesh guard's limits: at most max_cells cells, none smaller than
+    min_cell_size d; origin says where each was set, for the message."""
+
+    def __init__(self, max_cells=MAX_CELLS, min_cell_size=MIN_CELL_SIZE):
+        self.max_cells = max_cells
+        self.min_cell_size = min_cell_size
+        self.origin = {"max_cells": "silomesh's default",
+                       "min_cell_size": "silomesh's default"}
+
+
 def _graded_run(dx0, dx1, ratio):
     """Cells growing geometrically from next to a cell of size dx0 up to
     about dx1, each at most ``ratio`` times its neighbour: (n, r, length)
@@ -363,8 +409,17 @@ class SiloGeometry:
     def __init__(self, siloWidth, siloHeight, fillHeight, nOrifices,
                  orificeWidth, cellsAcross=None, separation=None,
                  source="siloDict", graded=None, geometry="planar",
-                 hopperHalfAngle=None, hopperMesh=None):
+                 hopperHalfAngle=None, hopperMesh=None,
+                 limits=MeshLimits(), preset=None):
+        """limits: the mesh guard (MeshLimits; None: no guard, for a case
+        that is meshed already); preset: the preset the resolution
+        entries came from, for the guard's message."""
         self.source = source
+        self.limits, self.preset = limits, preset
+        cellsAcross = _integral(cellsAcross)
+        if graded is not None:
+            graded = dict(graded, orificeCells=_integral(
+                graded.get("orificeCells")))
         if geometry not in GEOMETRIES:
             raise GeometryError("%s: entry 'geometry' = %r; allowed: %s"
                                 % (source, geometry, ", ".join(GEOMETRIES)))
@@ -423,6 +478,12 @@ class SiloGeometry:
             self._graded(check_fit=not conical, **graded)
         self.N = sum(s[2] for s in self.xsegs)      # cells across
         self.ny = sum(s[2] for s in self.ysegs)     # cells up
+        # the guard, before any list of faces or points is built
+        if conical:
+            self._guard(*self._hopper_size(hopperHalfAngle, hopperMesh))
+        else:
+            self._guard(self.N * self.ny, "%d x %d" % (self.N, self.ny),
+                        self.dxOrifice)
         faces = self.y_faces()
         nFill = min(range(1, len(faces)),
                     key=lambda j: abs(faces[j] - fillHeight))
@@ -433,6 +494,71 @@ class SiloGeometry:
             raise GeometryError("%s: entry 'hopperMesh' is only for a "
                                 "conical hopper (with 'hopperHalfAngle')"
                                 % source)
+
+    def _resolution_entries(self):
+        """The siloDict entries that set the cell sizes, as a phrase."""
+        if self.graded is None:
+            text = "cellsAcross %.10g" % (2 * self.W / self.dx
+                                       if self.axisymmetric
+                                       else self.W / self.dx)
+        else:
+            text = ", ".join("%s %.10g" % (k, self.graded[k])
+                             for k in GRADED_KEYS)
+        if self.preset is not None:
+            text += " (preset %s)" % self.preset
+        return "%s, on a %g d x %g d silo" % (
+            text, 2 * self.W if self.axisymmetric else self.W, self.H)
+
+    def _guard(self, cells, shape, smallest):
+        """GeometryError if the mesh would exceed the limits: called with
+        its size worked out from the entries, before it is built."""
+        lim = self.limits
+        if lim is None:
+            return
+        size = ("dx = siloWidth/cellsAcross" if self.graded is None
+                else "dx_o = orificeWidth/orificeCells")
+        if cells > lim.max_cells:
+            need = _round_up(cells)
+            raise GeometryError(
+                "%s: the mesh would have %.6g cells (%s), more than "
+                "maxCells %g (%s); the cell sizes come from %s. Nothing "
+                "was written. Use fewer cells, or raise the limit: "
+                "'maxCells %g;' in the siloDict or silomesh --max-cells %g"
+                % (self.source, cells, shape, lim.max_cells,
+                   lim.origin["max_cells"],
+                   self._resolution_entries(), need, need))
+        if smallest < lim.min_cell_size:
+            allow = _round_down(smallest)
+            raise GeometryError(
+                "%s: the smallest cell would be %.3g d (%s), smaller than "
+                "minCellSize %g d (%s); the cell sizes come from %s. "
+                "Nothing was written. Use larger cells, or lower the "
+                "limit: 'minCellSize %g;' in the siloDict or silomesh "
+                "--min-cell-size %g"
+                % (self.source, smallest, size, lim.min_cell_size,
+                   lim.origin["min_cell_size"], self._resolution_entries(),
+                   allow, allow))
+
+    def _hopper_size(self, angle, mesh):
+        """(cells, shape, smallest cell) of a conical hopper's mesh,
+        worked out without building it: the structured grid's layers
+        (conemesh.cone_grid's counts), or for gmsh the graded cylinder
+        of the same cell sizes, which holds the cone.  An angle or mesh
+        that _hopper refuses gives the cylinder's count."""
+        dxo = self.dxOrifice
+        cylinder = (self.N * self.ny, "%d x %d" % (self.N, self.ny), dxo)
+        if (mesh not in (None, "structured")
+                or not HOPPER_ANGLES[0] <= angle <= HOPPER_ANGLES[1]
+                or not 0 < self.w / 2 < self.W):
+            return cylinder
+        n = max(1, int(round(self.w / 2 / dxo)))
+        th = math.radians(angle)
+        cone_layers = max(1, int(round(math.log(2 * self.W / self.w)
+                                       / math.log(1 + th / n))))
+        cone = (self.W - self.w / 2) / math.tan(th)
+        top_layers = max(1, int(round((self.H - cone) / (self.W / n))))
+        return (n * (cone_layers + top_layers),
+                "%d x %d" % (n, cone_layers + top_layers), dxo)
 
     def _hopper(self, angle, fillHeight, mesh):
         """The cone from the orifice edge (r = D/2, y = 0) to the side
@@ -907,7 +1033,40 @@ def require_planar(case, what):
                             geometry))
 
 
-def read_silo_dict(case):
+def _limit(value, key, where):
+    """A guard limit as given: maxCells in [1, inf), minCellSize in
+    (0, inf); GeometryError naming where it came from otherwise."""
+    ok = (not isinstance(value, bool) and isinstance(value, (int, float))
+          and math.isfinite(value)
+          and (value >= 1 if key == "maxCells" else value > 0))
+    if not ok:
+        raise GeometryError("%s: entry '%s' = %r; allowed: %s" % (
+            where, key, value,
+            "[1, inf)" if key == "maxCells" else "(0, inf) d"))
+    return value
+
+
+def mesh_limits(d, path, max_cells=None, min_cell_size=None):
+    """The guard's limits: silomesh's defaults, a siloDict's maxCells and
+    minCellSize over them, the command line's over those."""
+    limits = MeshLimits()
+    for key, attr, cli, option in (
+            ("maxCells", "max_cells", max_cells, "--max-cells"),
+            ("minCellSize", "min_cell_size", min_cell_size,
+             "--min-cell-size")):
+        if cli is not None:
+            setattr(limits, attr, _limit(cli, key, "silomesh " + option))
+            limits.origin[attr] = "set by " + option
+        elif key in d:
+            setattr(limits, attr, _limit(d[key], key, path))
+            limits.origin[attr] = "set in the siloDict"
+    return limits
+
+
+def read_silo_dict(case, limits=None, check_size=True):
+    """The checked SiloGeometry of case/system/siloDict.  limits: the
+    command line's (max_cells, min_cell_size), either None; check_size
+    False skips the mesh guard, for a tool that reads a meshed case."""
     path = os.path.join(case, "system", "siloDict")
     try:
         d = read(path)
@@ -921,7 +1080,8 @@ def read_silo_dict(case):
         if k not in d and k not in ("separation", "preset", "cellsAcross",
                                     "scheme", "geometry", "hopperHalfAngle",
                                     "hopperMesh", "nOuterCorrectors",
-                                    "maxDeltaT", "ddtFluxCorrection") \
+                                    "maxDeltaT", "ddtFluxCorrection",
+                                    "maxCells", "minCellSize") \
                 and k not in GRADED_KEYS:
             raise GeometryError("%s: missing entry '%s' (%s)"
                                 % (path, k, KEYS[k]))
@@ -936,8 +1096,12 @@ def read_silo_dict(case):
                         preset="%s, ddtFluxCorrection %s"
                         % (controls["preset"], value))
     args = {k: d[k] for k in KEYS if k in d and k not in
-            ("preset", "cellsAcross", "scheme", "ddtFluxCorrection")
+            ("preset", "cellsAcross", "scheme", "ddtFluxCorrection",
+             "maxCells", "minCellSize")
             + OVERRIDES and k not in GRADED_KEYS}
+    args["limits"] = (mesh_limits(d, path, *(limits or (None, None)))
+                      if check_size else None)
+    args["preset"] = d.get("preset")
     if "graded" in controls:
         args["graded"] = controls["graded"]
     else:
@@ -1148,8 +1312,10 @@ def preset_numerics(controls, hopper=False):
     return text
 
 
-def write_case_dicts(case):
-    geo = read_silo_dict(case)
+def write_case_dicts(case, limits=None):
+    """Write the mesh and case dictionaries of case/system/siloDict;
+    nothing when the siloDict is refused.  limits: as read_silo_dict's."""
+    geo = read_silo_dict(case, limits)
     files = [("presetControls", preset_controls(geo.controls)),
              ("presetSolution", preset_solution(geo.controls)),
              ("presetSolvers", preset_solvers(geo.controls)),
@@ -1292,18 +1458,47 @@ def hopper_warnings(case, geo):
     return lines
 
 
+USAGE = """usage: python3 -m silofoam.silomesh CASE [--mesh]
+                [--max-cells N] [--min-cell-size DX]
+  --mesh: also run the mesh utilities (blockMesh, or gmsh, gmshToFoam,
+          extrudeMesh and patchtypes for a hopper)
+  --max-cells N, --min-cell-size DX: the mesh guard's limits (default
+          %g cells and %g d; siloDict's maxCells and minCellSize)""" % (
+    MAX_CELLS, MIN_CELL_SIZE)
+
+
+def _parse_args(argv):
+    """(case, mesh, (max_cells, min_cell_size)), or None for a bad line."""
+    args, mesh, limits = [], False, {"--max-cells": None,
+                                     "--min-cell-size": None}
+    it = iter(argv)
+    for a in it:
+        if a == "--mesh":
+            mesh = True
+        elif a in limits:
+            value = next(it, None)
+            try:
+                limits[a] = float(value)
+            except (TypeError, ValueError):
+                print("silomesh: ERROR: %s needs a number, not %r"
+                      % (a, value), file=sys.stderr)
+                return None
+        else:
+            args.append(a)
+    if len(args) != 1:
+        return None
+    return args[0], mesh, (limits["--max-cells"], limits["--min-cell-size"])
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
-    mesh = "--mesh" in argv
-    argv = [a for a in argv if a != "--mesh"]
-    if len(argv) != 1:
-        print("usage: python3 -m silofoam.silomesh CASE [--mesh]\n"
-              "  --mesh: also run the mesh utilities (blockMesh, or gmsh, "
-              "gmshToFoam, extrudeMesh and patchtypes for a hopper)",
-              file=sys.stderr)
+    parsed = _parse_args(argv)
+    if parsed is None:
+        print(USAGE, file=sys.stderr)
         return 2
+    case, mesh, limits = parsed
     try:
-        geo = write_case_dicts(argv[0])
+        geo = write_case_dicts(case, limits)
     except GeometryError as err:
         print("silomesh: ERROR: %s" % err, file=sys.stderr)
         return 1
@@ -1312,10 +1507,10 @@ def main(argv=None):
     print("silomesh: mesh it with: %s"
           % "; ".join(cmd for _, cmd in geo.mesh_commands()))
     if geo.hopper is not None:
-        for line in hopper_warnings(argv[0], geo):
+        for line in hopper_warnings(case, geo):
             print("silomesh: WARNING: " + line)
     if mesh:
-        return run_mesh_commands(argv[0], geo)
+        return run_mesh_commands(case, geo)
     return 0
 
 

@@ -323,7 +323,7 @@ def _print_cone_wall_flow(case, work, t, C, speed, alpha, units, depth):
     from .foamfield import read_owner, read_patch_values, read_patches
     from .silomesh import GeometryError, read_silo_dict
     try:
-        geo = read_silo_dict(case)
+        geo = read_silo_dict(case, check_size=False)
     except GeometryError:
         return
     if geo.hopper is None:

@@ -41,7 +41,11 @@ DILATANCY = {"type": "linear", "phiMax": 0.6, "phiMin": 0.2, "phiG": 0.2,
              "relaxation": 5}
 
 # (model set-up, dictionary, entry, allowed range as the message states it,
-#  bad values, optional entry[, texts that replace the generic ones])
+#  bad values, optional entry[, texts that replace the generic ones]).
+# An entry "phase.key" is key in that phase's dictionary of
+# transportProperties, "sigma" the top-level one.  VALUES_ONLY: the bad
+# values alone (the same check, already run with its other cases)
+VALUES_ONLY = {"values only": True}
 COEFFICIENTS = [
     ("muI", TP, "mu_s", "[0, 1e+15]", [-0.1], False),
     ("muI", TP, "dmu", "[0, 1e+15]", [-1], False),
@@ -64,7 +68,20 @@ COEFFICIENTS = [
     ("dilatancy", GP, "phiMin", "(0, 0.6)", [0, 0.6, 0.7], False),
     ("dilatancy", GP, "phiG", "[0, 1e+15]", [-0.2], False),
     ("dilatancy", GP, "relaxation", "(0, 1e+15]", [0, -5], False),
-]
+    # the air phase and the surface tension, read by OpenFOAM's mixture
+    # without a range (a negative air density crashed the first step):
+    # checked by the solver before the mixture, whatever the grain model
+    ("muI", TP, "air.rho", "(0, 1e+15]", [0, -1.7e-3], False,
+     {"misspelled": "Missing entry 'rho'"}),
+    ("muI", TP, "air.nu", "(0, 1e+15]", [0, -0.15], False,
+     {"misspelled": "Missing entry 'nu'"}),
+    ("muI", TP, "sigma", "[0, 1e+15]", [-0.07], False,
+     {"misspelled": "Missing entry 'sigma'"}),
+] + [(model, TP, entry, allowed, bad, False, VALUES_ONLY)
+     for model in ("nonlocal", "dilatancy")
+     for entry, allowed, bad in (("air.rho", "(0, 1e+15]", [-1.7e-3]),
+                                 ("air.nu", "(0, 1e+15]", [-0.15]),
+                                 ("sigma", "[0, 1e+15]", [-0.07]))]
 
 
 def model_dicts(model):
@@ -83,7 +100,16 @@ def model_dicts(model):
 
 
 def coefficient_dict(tp, gp, model, entry):
-    """The (sub-)dictionary that holds entry."""
+    """The (sub-)dictionary that holds entry, and entry's own key."""
+    if "." in entry:
+        phase, key = entry.split(".")
+        return tp[phase], key
+    if entry == "sigma":
+        return tp, entry
+    return _model_dict(tp, gp, model, entry), entry
+
+
+def _model_dict(tp, gp, model, entry):
     if model in ("muI", "nonlocal"):
         grains = tp["grains"]
         return grains if entry == "rho" else \
@@ -103,26 +129,36 @@ def coefficient_cases():
             in COEFFICIENTS:
         special = special[0] if special else {}
         label = "%s-%s" % (model, entry)
+        key = entry.split(".")[-1]
         for v in bad:
             yield ("%s=%g" % (label, v), model, entry, v,
-                   [dict_name, "'%s'" % entry, "%g" % v, allowed])
+                   [dict_name, "'%s'" % key, "%g" % v, allowed])
+        if special.get("values only"):
+            continue
         for word in ("nan", "abc"):
             yield ("%s=%s" % (label, word), model, entry, word,
-                   [dict_name, "'%s'" % entry, "'%s', not a number" % word,
+                   [dict_name, "'%s'" % key, "'%s', not a number" % word,
                     allowed])
         if not optional:
             yield (label + "-missing", model, entry, None,
                    [dict_name, special.get("missing",
-                                           "Missing entry '%s'" % entry)])
+                                           "Missing entry '%s'" % key)])
         yield (label + "-misspelled", model, entry, ("typo",),
                [dict_name, special.get("misspelled", "Unknown entry '%s'"
-                                       % typo(entry))])
+                                       % typo(key))])
 
 
 COEFFICIENT_CASES = list(coefficient_cases()) + [
     # (label, model set-up, entry, value, texts)
     ("muI-etaMax=two_tokens", "muI", "etaMax", "1800 2",
      [TP, "etaMax", "tokens"]),
+    ("muI-air.rho=dimensioned_negative", "muI", "air.rho",
+     "[1 -3 0 0 0 0 0] -0.0017", [TP, "'rho'", "-0.0017", "(0, 1e+15]"]),
+    ("muI-air.nu=wrong_dimensions", "muI", "air.nu",
+     "[1 -3 0 0 0 0 0] 0.15", [TP, "nu", "dimensions"]),
+    ("muI-sigma=constant_model_negative", "muI", "sigma",
+     {"type": "constant", "sigma": -0.07},
+     [TP, "'sigma'", "-0.07", "[0, 1e+15]"]),
     ("muI-writeFields=maybe", "muI", "writeFields", "maybe",
      [TP, "writeFields", "not a switch"]),
     ("nonlocal-dmu=0_with_A", "nonlocal", "dmu", 0, [TP, "dmu", "A > 0"]),
@@ -244,13 +280,13 @@ def test_bad_coefficient(prior_run, case_dir, label, model, entry, value,
                          expect):
     copy_prior(prior_run, case_dir)
     tp, gp = model_dicts(model)
-    target = coefficient_dict(tp, gp, model, entry)
+    target, key = coefficient_dict(tp, gp, model, entry)
     if value is None:
-        del target[entry]
+        del target[key]
     elif value == ("typo",):
-        target[typo(entry)] = target.pop(entry)
+        target[typo(key)] = target.pop(key)
     else:
-        target[entry] = value
+        target[key] = value
     write_dict(os.path.join(case_dir, "constant", TP), tp)
     write_dict(os.path.join(case_dir, "constant", GP), gp)
     refused(case_dir, expect, changed=("constant/" + TP, "constant/" + GP))
@@ -485,3 +521,19 @@ def test_initial_fluidity_not_finite(prior_run, case_dir):
     out = refused(case_dir, ["0.2/fluidity.grains", "not finite",
                              "the first is cell 5"])
     assert "Starting time loop" not in out
+
+
+def test_gravity_out_of_range(prior_run, case_dir):
+    """constant/g is read by OpenFOAM without a range: a magnitude past
+    1e+15 is refused before the first step."""
+    import re
+    copy_prior(prior_run, case_dir)
+    path = os.path.join(case_dir, "constant", "g")
+    with open(path) as f:
+        s = f.read()
+    s2, n = re.subn(r"value\s+\([^)]*\)", "value (0 -1e300 0)", s)
+    assert n == 1, s
+    with open(path, "w") as f:
+        f.write(s2)
+    refused(case_dir, ["constant/g", "'value'", "1e+300", "[0, 1e+15]"],
+            changed=("constant/g",))

@@ -56,6 +56,7 @@ volScalarField p
 
 Info<< "Reading transportProperties\n" << endl;
 startupChecks::checkPhaseFraction(mesh);
+startupChecks::checkTransportProperties(mesh);
 immiscibleIncompressibleTwoPhaseMixture mixture(U, phi);
 
 volScalarField& alpha1(mixture.alpha1());
@@ -103,6 +104,7 @@ autoPtr<incompressible::turbulenceModel> turbulence
 
 
 #include "readGravitationalAcceleration.H"
+startupChecks::checkGravity(g);
 #include "readhRef.H"
 #include "readGranularProperties.H"
 #include "ghSplit.H"

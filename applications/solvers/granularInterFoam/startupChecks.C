@@ -7,6 +7,7 @@
 #include "fieldChecks.H"
 #include "Time.H"
 #include "IFstream.H"
+#include "IOdictionary.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -212,6 +213,89 @@ void Foam::startupChecks::checkPhaseFraction(const fvMesh& mesh)
             << "    allowed range: [" << lo << ", " << hi << "] ([0, 1]"
             << " to the tolerance " << alphaTol << " of the solution guard)"
             << nl << exit(FatalIOError);
+    }
+}
+
+
+void Foam::startupChecks::checkTransportProperties(const fvMesh& mesh)
+{
+    const IOdictionary dict
+    (
+        IOobject
+        (
+            "transportProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false                   // not registered: the mixture reads it
+        )
+    );
+
+    const wordList phases(dict.get<wordList>("phases"));
+    if (phases.size() != 2)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'phases' in dictionary " << dict.name() << " = "
+            << phases << " names " << phases.size() << " phases." << nl
+            << "    allowed: two, the grains first, e.g. (grains air)" << nl
+            << exit(FatalIOError);
+    }
+
+    const range positive(range::gt(0));
+    for (const word& phase : phases)
+    {
+        const dictionary& phaseDict = dict.subDict(phase);
+        granularEntryChecks::readDimensionedScalar
+        (
+            phaseDict, "rho", dimDensity, positive
+        );
+        if (phaseDict.get<word>("transportModel") == "Newtonian")
+        {
+            granularEntryChecks::readDimensionedScalar
+            (
+                phaseDict, "nu", dimViscosity, positive
+            );
+        }
+    }
+
+    // sigma: a number (a constant), or a surfaceTensionModel dictionary
+    const dimensionSet dimSigma(1, 0, -2, 0, 0);
+    const entry* sigmaPtr = dict.findEntry("sigma", keyType::LITERAL);
+    if (!sigmaPtr || !sigmaPtr->isDict())
+    {
+        granularEntryChecks::readDimensionedScalar
+        (
+            dict, "sigma", dimSigma, range::ge(0)
+        );
+    }
+    else if (sigmaPtr->dict().get<word>("type") == "constant")
+    {
+        granularEntryChecks::readDimensionedScalar
+        (
+            sigmaPtr->dict(), "sigma", dimSigma, range::ge(0)
+        );
+    }
+}
+
+
+void Foam::startupChecks::checkGravity
+(
+    const uniformDimensionedVectorField& g
+)
+{
+    // Component by component: |g| of a huge component would overflow
+    const range allowed(range::ge(0));
+    const scalar largest = cmptMax(cmptMag(g.value()));
+    if (!allowed.contains(largest))
+    {
+        FatalErrorInFunction
+            << "Entry 'value' in " << g.objectPath() << " = " << g.value()
+            << ": a component of magnitude " << largest
+            << " is out of range." << nl
+            << "    allowed range of each component's magnitude: "
+            << allowed.str().c_str() << nl
+            << exit(FatalError);
     }
 }
 

@@ -29,6 +29,15 @@ Description
     - every solver dictionary: tolerance in [0, 1e+15], relTol in [0, 1),
       maxIter, if set, in [1, 1e+15]
 
+    constant/transportProperties (OpenFOAM's mixture reads these with no
+    range; the grain viscosity models check their own coefficients):
+    - phases: two phase names
+    - every phase's rho in (0, 1e+15], a Newtonian phase's nu in
+      (0, 1e+15] (a negative air density crashed the first step)
+    - sigma in [0, 1e+15], as a number or a constant surfaceTensionModel
+
+    constant/g: each component's magnitude in [0, 1e+15]
+
     Initial fields (the start time's files):
     - the phase fraction within [-tol, 1 + tol], tol = the solution
       guard's 0.01, so that every field a run writes can be restarted from;
@@ -44,6 +53,8 @@ Usage
         startupChecks::checkFirstStep(runTime);  // after setInitialDeltaT.H
         fieldChecks::checkFinite(U);            // createFields.H, as read
         startupChecks::checkPhaseFraction(mesh);
+        startupChecks::checkTransportProperties(mesh);  // before the mixture
+        startupChecks::checkGravity(g);     // readGravitationalAcceleration.H
     \endverbatim
 
 SourceFiles
@@ -56,6 +67,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "volFields.H"
+#include "uniformDimensionedFields.H"
 #include "solutionGuard.H"
 #include "fieldChecks.H"
 
@@ -95,6 +107,13 @@ public:
     //  [-alphaTol, 1 + alphaTol]; read here, before the mixture computes
     //  with it (its curvature of an inf alpha traps FOAM_SIGFPE first)
     static void checkPhaseFraction(const fvMesh& mesh);
+
+    //- The phases' rho and nu and the surface tension sigma of
+    //  constant/transportProperties, before the mixture reads them
+    static void checkTransportProperties(const fvMesh& mesh);
+
+    //- The gravitational acceleration of constant/g, as read
+    static void checkGravity(const uniformDimensionedVectorField& g);
 };
 
 

@@ -5,6 +5,7 @@
 #include "granularEntryChecks.H"
 #include "Switch.H"
 #include "IOstreams.H"
+#include "dimensionedScalar.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -51,6 +52,28 @@ const Foam::token& singleToken
     return is[0];
 }
 
+// The value of an entry, if allowed contains it; a FatalIOError otherwise
+Foam::scalar checkRange
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::scalar val,
+    const Foam::granularEntryChecks::range& allowed
+)
+{
+    using namespace Foam;
+
+    if (!allowed.contains(val))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " = " << val << " is out of range." << nl
+            << "    allowed range: " << allowed.str().c_str() << nl
+            << exit(FatalIOError);
+    }
+    return val;
+}
+
 } // End anonymous namespace
 
 
@@ -92,17 +115,26 @@ Foam::scalar Foam::granularEntryChecks::readScalar
             << exit(FatalIOError);
     }
 
-    const scalar val = tok.number();
+    return checkRange(dict, key, tok.number(), allowed);
+}
 
-    if (!allowed.contains(val))
+
+Foam::scalar Foam::granularEntryChecks::readDimensionedScalar
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    const range& allowed
+)
+{
+    const entry* eptr = dict.findEntry(key, keyType::LITERAL);
+
+    if (eptr && !eptr->isDict() && eptr->stream().size() > 1)
     {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' in dictionary " << dict.name()
-            << " = " << val << " is out of range." << nl
-            << "    allowed range: " << allowed.str().c_str() << nl
-            << exit(FatalIOError);
+        const dimensionedScalar value(key, dims, dict);
+        return checkRange(dict, key, value.value(), allowed);
     }
-    return val;
+    return readScalar(dict, key, allowed);
 }
 
 

@@ -32,6 +32,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "wordList.H"
+#include "dimensionSet.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -103,6 +104,18 @@ scalar readScalar
 (
     const dictionary& dict,
     const word& key,
+    const range& allowed
+);
+
+//- Read a mandatory scalar entry that OpenFOAM reads as a
+//  dimensionedScalar: a plain number ("rho 1.7e-3;") is checked as by
+//  readScalar; the dimensioned forms ("rho [1 -3 0 0 0 0 0] 1.7e-3;")
+//  are read with their dimensions checked, then range-checked
+scalar readDimensionedScalar
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
     const range& allowed
 );
 
