@@ -77,6 +77,12 @@ converged (the converged8 preset's) or courant (the fast preset's, with
 maxCo UNIFORM_COURANT_MAXCO on a uniform mesh).
 Measured Q-hat and wall time of each preset: tutorials/silo/README.md.
 
+The mesh guard: before it builds or writes anything, silomesh works out
+the mesh's cell count and smallest cell from the entries and refuses more
+than ``maxCells`` (MAX_CELLS) cells or a cell below ``minCellSize``
+(MIN_CELL_SIZE d); both are optional siloDict entries, and
+``--max-cells``/``--min-cell-size`` on the command line override them.
+
 Run as ``python3 -m silofoam.silomesh CASE`` (the tutorials' Allrun does);
 ``--mesh`` also runs the mesh utilities (the sweeps use it).
 """
