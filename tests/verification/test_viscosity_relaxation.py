@@ -41,26 +41,51 @@ def relaxed_case(model, entries):
     return case
 
 
+_RUNS = {}
+
+
 def eta_changes(model, entries):
-    """The last-iteration eta change of each step (relaxed_case)."""
-    _, out = run("granularInterFoam", relaxed_case(model, entries),
-                 log="log.granularInterFoam")
-    return [float(v) for v in re.findall(r"eta change (\S+)", out)]
+    """The last-iteration eta change of each step (relaxed_case); each
+    run once per session."""
+    key = (model, tuple(sorted(entries.items())))
+    if key not in _RUNS:
+        _, out = run("granularInterFoam", relaxed_case(model, entries),
+                     log="log.granularInterFoam")
+        _RUNS[key] = [float(v) for v in re.findall(r"eta change (\S+)",
+                                                   out)]
+    return _RUNS[key]
 
 
 @pytest.mark.parametrize("model", ["muI", "nonlocalFluidity"])
 def test_zero_relaxation_freezes_the_viscosity(model):
     free = eta_changes(model, {})
     frozen = eta_changes(model, {"nu1": 0, "nu1Final": 0})
-    last_free = eta_changes(model, {"nu1": 0})
     print("%s: last-iteration eta change over %d steps: max %.3e without "
-          "relaxation, %.3e with nu1 0 and nu1Final 0, %.3e with nu1 0"
-          % (model, len(free), max(free), max(frozen), max(last_free)))
-    assert len(frozen) == len(free) == len(last_free) > 3
+          "relaxation, %.3e with nu1 0 and nu1Final 0"
+          % (model, len(free), max(free), max(frozen)))
+    assert len(frozen) == len(free) > 3
     assert max(free) > 1e-6
     assert max(frozen) == 0
-    # the first step compares with the monitor's start (1 in both)
-    assert max(last_free[1:]) > 1e-6
+
+
+@pytest.mark.parametrize("model", ["muI", "nonlocalFluidity"])
+def test_final_iteration_is_not_relaxed(model):
+    """With nu1 0 alone the viscosity is frozen on every outer iteration
+    but a step's last, so only the last changes it: its eta change is
+    that of the step's new velocity and pressure, not 0.  This reads the
+    solver's final-iteration flag through the result, on any release
+    (granularCompat::finalIteration; on v2312+ the flag moved, and a
+    lookup in the old place compiles there and is always false: then
+    the last iteration is frozen too and every change is 0)."""
+    frozen_but_last = eta_changes(model, {"nu1": 0})
+    free = eta_changes(model, {})
+    print("%s: last-iteration eta change with nu1 0: max %.3e (without "
+          "relaxation %.3e)" % (model, max(frozen_but_last), max(free)))
+    assert len(frozen_but_last) == len(free) > 3
+    # the first step compares with the monitor's start (1 in both); a
+    # step the grains barely move in changes by round-off only
+    later = frozen_but_last[1:]
+    assert sum(c > 1e-6 for c in later) >= len(later) / 2, later
 
 
 def test_relaxation_factor_out_of_range_is_refused():

@@ -3,7 +3,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "granularEntryChecks.H"
-#include "Switch.H"
 #include "IOstreams.H"
 #include "dimensionedScalar.H"
 
@@ -152,11 +151,11 @@ bool Foam::granularEntryChecks::readSwitch
     }
     if (tok.isWord())
     {
-        const Switch sw(tok.wordToken(), true);   // allowBad: test below
-        if (sw.valid())
-        {
-            return bool(sw);
-        }
+        // The words the message names (Switch's parser is deprecated from
+        // v2412 and its replacement is missing in v1912)
+        const word& w = tok.wordToken();
+        if (w == "true" || w == "on" || w == "yes") return true;
+        if (w == "false" || w == "off" || w == "no") return false;
     }
 
     FatalIOErrorInFunction(dict)

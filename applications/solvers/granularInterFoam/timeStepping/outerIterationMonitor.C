@@ -4,6 +4,7 @@
 
 #include "outerIterationMonitor.H"
 #include "SolverPerformance.H"
+#include "granularCompat.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -12,7 +13,7 @@ Foam::scalar Foam::outerIterationMonitor::lastResidual
     const word& fieldName
 ) const
 {
-    const dictionary& perf = mesh_.solverPerformanceDict();
+    const dictionary& perf = granularCompat::solverPerformanceDict(mesh_);
     const entry* e = perf.findEntry(fieldName, keyType::LITERAL);
     if (!e)
     {
@@ -108,7 +109,7 @@ void Foam::outerIterationMonitor::recordViscosityChange()
     SolverPerformance<scalar> sp("outerIterationMonitor", nu_.name());
     sp.initialResidual() = etaChange_;
     sp.finalResidual() = etaChange_;
-    mesh_.setSolverPerformance(nu_.name(), sp);
+    granularCompat::setSolverPerformance(mesh_, nu_.name(), sp);
 }
 
 

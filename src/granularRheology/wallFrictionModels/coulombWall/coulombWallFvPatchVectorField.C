@@ -45,7 +45,7 @@ Foam::coulombWallFvPatchVectorField::coulombWallFvPatchVectorField
     {
         relaxation_ = readScalar(dict, "relaxation", range::leftOpen(0, 1));
     }
-    patchType() = dict.lookupOrDefault<word>("patchType", word::null);
+    patchType() = dict.getOrDefault<word>("patchType", word::null);
 
     // The wall does not move (partialSlip writes its refValue: a restart
     // reads it back, zero); a restart keeps the fraction it wrote, a
