@@ -135,3 +135,42 @@ def test_every_project_include_resolves():
                             not any(inc in fs for _, _, fs in os.walk(top)):
                         unresolved.append("%s: %s" % (f, inc))
     assert not unresolved, unresolved
+
+
+def environment_kind(env_lines, tmp_path):
+    """(SILOFOAM_FOAM_KIND, WM_PROJECT_DIR) after env_lines and sourcing
+    etc/bashrc, in a clean bash."""
+    script = "\n".join(env_lines + [
+        ". %s/etc/bashrc" % ROOT,
+        'echo "$SILOFOAM_FOAM_KIND $WM_PROJECT_DIR"'])
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith(("WM_", "FOAM_", "SILOFOAM_"))
+           and k not in ("LIB_SRC",)}
+    env["PATH"] = "/usr/bin:/bin"
+    env["HOME"] = os.environ.get("HOME", str(tmp_path))
+    if "SILOFOAM_CACHE" in os.environ:
+        env["SILOFOAM_CACHE"] = os.environ["SILOFOAM_CACHE"]
+    p = subprocess.run(["bash", "-c", script], capture_output=True,
+                       text=True, env=env)
+    assert p.returncode == 0, p.stderr
+    return p.stdout.split()
+
+
+def test_a_sourced_openfoam_is_used(tmp_path):
+    """A user's own OpenFOAM (WM_PROJECT_DIR with lnInclude folders, wmake
+    on PATH: any ESI release sourced from its etc/bashrc) is used as it
+    is; sourcing etc/bashrc twice in Debian's case stays on Debian's tree,
+    and a user's OpenFOAM sourced after it wins."""
+    foam = tmp_path / "OpenFOAM-v2412"
+    (foam / "src" / "OpenFOAM" / "lnInclude").mkdir(parents=True)
+    (foam / "wmake").mkdir()
+    wmake = foam / "wmake" / "wmake"
+    wmake.write_text("#!/bin/sh\n")
+    wmake.chmod(0o755)
+    user = ["export WM_PROJECT_DIR=%s" % foam,
+            "export PATH=%s:$PATH" % (foam / "wmake")]
+    assert environment_kind(user, tmp_path) == ["full", str(foam)]
+    kind, tree = environment_kind([". %s/etc/bashrc" % ROOT], tmp_path)
+    assert kind == "debian" and "openfoam-1912" in tree
+    assert environment_kind([". %s/etc/bashrc" % ROOT] + user,
+                            tmp_path) == ["full", str(foam)]
