@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Error against wall time for uniform and graded silo meshes (issue J).
 
     benchmarks/accuracy_per_second.py run   [--only NAME,...] [--orifices 1|2]

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Accuracy against wall time: grid series of the standard silos (issue G).
 
     benchmarks/accuracy_study.py run   [--series NAME,...]

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Issue I's targets, side by side: the courant scheme against the
 viscous-limit scheme on the uniform two-orifice silos.
 

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 #------------------------------------------------------------------------------
 # Cost per time step of each extension, counted in instructions (callgrind:
 # repeatable whatever else the machine does).  Coarse two-orifice silo, 30

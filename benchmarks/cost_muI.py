@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Cost of mu(I): stock interFoam with a Newtonian grain phase against
 granularInterFoam with muI, same mesh, same fixed time step.
 

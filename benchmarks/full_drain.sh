@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 #------------------------------------------------------------------------------
 # Full drain (issue H, benchmark, not CI): a silo runs until it is empty or
 # jammed, with no intervention, and its grain mass balance must close.

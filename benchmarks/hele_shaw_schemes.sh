@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 #------------------------------------------------------------------------------
 # The two-orifice silo with or without Hele-Shaw wall friction under one
 # time scheme and its variants, for the table of docs/numerics.md

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The conical hopper's half-angle sweep against its cells, its outer
 iterations and the eta cap (issue M).
 

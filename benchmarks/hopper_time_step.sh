@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 #------------------------------------------------------------------------------
 # The conical hopper tutorial at a given largest time step, with one
 # element of its numerics changed, for the tables of docs/numerics.md

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The paper's flow-rate figures from the sweeps under run/sweeps.
 
     benchmarks/paper_figures.py [--out docs/figures] [--smoke]

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 #------------------------------------------------------------------------------
 # One two-orifice silo run with chosen settings, for the Δt / etaMax /
 # fill-height tables of docs/numerics.md and tutorials/silo/README.md.

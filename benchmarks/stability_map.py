@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Stability map of granularInterFoam at the extremes (docs/stability.md).
 
 One axis at a time from the two-orifice silo of a preset (coarse N = 96,

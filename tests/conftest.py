@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Shared fixtures: the tests run inside the environment of etc/bashrc
 (./Alltest sources it and builds first)."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Write small OpenFOAM cases for the tests from Python dictionaries.
 
 A value is written as: dict -> sub-dictionary, list/tuple -> ( ... ),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A quarter cylinder on an O-grid, for checks of the axisymmetric wedge
 against a 3-D mesh with an axis (tests/verification/test_wedge_sector.py).
 

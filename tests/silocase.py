@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The silo tutorials as test cases: copy, edit, mesh, fill and run."""
 
 import os

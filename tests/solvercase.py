@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Small granularInterFoam cases for the tests: a box mesh, fields, schemes
 and PIMPLE controls shared with the silo tutorials."""
 

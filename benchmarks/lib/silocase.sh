@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 #------------------------------------------------------------------------------
 # Shell functions of the benchmark scripts that run one two-orifice silo
 # (silo_case.sh, hele_shaw_schemes.sh).  Source it after etc/bashrc; the

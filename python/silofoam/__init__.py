@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """siloFoam post-processing and case tools (Debian's /usr/bin/python3 only).
 
 Modules

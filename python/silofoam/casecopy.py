@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """An ascii working copy of a case, for the post-processing tools.
 
 The tools never touch the case's own results: they copy ``system``,

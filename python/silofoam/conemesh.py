@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The conical hopper's structured (r, y) half-section, for gmshToFoam.
 
 silomesh's ``hopperMesh structured`` (the default for hoppers) writes

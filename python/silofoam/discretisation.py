@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The measured discretisation error of a silo case's flow rate.
 
 siloFlowRate's ± is the fit's statistical error only.  The grid error of the

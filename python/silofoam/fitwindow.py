@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The time window [skip, end] over which siloFlowRate fits Q and
 siloWallLoads and siloOrificeProfile average: checked against the run
 before anything is read or copied.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Flow rate out of a silo from granularInterFoam's function-object logs.
 
 Reads, under CASE/postProcessing/,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Map of the nonlocal influence g/g_loc over a silo (the paper's figure).
 
     python3 -m silofoam.fluiditymap CASE

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A small reader for OpenFOAM dictionary files.
 
 It understands what siloFoam's own dictionaries use: ``key value;`` entries

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Read ascii OpenFOAM fields and the mesh addressing they need.
 
 * ``read_internal_scalar`` / ``read_internal_vector``: cell values of a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Nedderman-Tuzun kinematic model fitted to a simulated silo.
 
 The kinematic model (paper Eqs. kinematic1hole and kinematic2hole) treats

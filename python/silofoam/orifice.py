@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Velocity and grain fraction across each orifice, and the Janda fit
 (siloOrificeProfile).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Set patch types in constant/polyMesh/boundary after a mesh conversion.
 
     python3 -m silofoam.patchtypes CASE frontAndBack=empty walls=wall

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Silo geometry from ``system/siloDict``: writes blockMeshDict and setFieldsDict.
 
 Conventions (docs/units.md):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Pictures of a silo run without ParaView (siloSnapshot).
 
     siloSnapshot CASE [TIME] [--threshold U_STAG] [--wall-depth DEPTH]

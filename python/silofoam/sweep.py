@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Parameter sweeps over silo cases (Beverloo and dip studies).
 
     python3 -m silofoam.sweep beverloo  [--values 4.6875,9.375,...] ...

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Wall loads of a silo run and their Janssen fit (siloWallLoads).
 
     siloWallLoads CASE [--skip T] [--end T]

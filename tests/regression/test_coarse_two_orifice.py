@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Regression and mass balance on a coarse two-orifice silo.
 
 The twoOrifice tutorial at N = 64 (dx = 2.34 d, 4 cells across each

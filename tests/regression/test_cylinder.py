@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The cylindrical silo (issue M) at the converged8 preset (the fast preset
 until session 9), on its wedge.
 

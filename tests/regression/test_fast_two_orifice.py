@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The fast preset (courant scheme) on the two-orifice silo, and the
 engineer's outputs on that real run.
 

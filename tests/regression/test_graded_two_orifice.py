@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Regression and mass balance on the graded two-orifice silo.
 
 The twoOrifice tutorial at the graded8 preset (8 cells of 1.17 d across

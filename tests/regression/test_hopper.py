@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The gmsh hopper tutorial meshes, runs and logs like the blockMesh silos.
 
 tutorials/silo/hopper: hopper.geo -> gmsh -> gmshToFoam -> patch types ->

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Bad input, generated: every coefficient of every model, and the case's
 structure, broken one way at a time.
 

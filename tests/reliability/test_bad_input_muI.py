@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """granularRheometer reads the same viscosity models as the solver and
 refuses bad coefficients the same way: non-zero exit and a message that
 names the dictionary, the entry and the allowed range.  The full generated

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Bad input of the size class and fit windows, refused before anything is
 written or allocated at scale.
 

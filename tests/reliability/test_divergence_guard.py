@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A silo driven unstable on purpose stops by itself, fast and loudly.
 
 The coarse two-orifice silo (N = 64) with a fixed, absurd time step

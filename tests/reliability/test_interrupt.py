@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Interrupts lose nothing: SIGTERM, SIGINT and `stopAt writeNow` make
 granularInterFoam finish the step, write it and exit 0, and a restart
 continues from that time (on the coarse silo: exactly as if never

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Restart and parallel runs of the coarse two-orifice silo lose nothing.
 
 Restart: the silo (N = 64) runs 0 -> 4 in one go, and 0 -> 2 then again

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A fast subset of the stability map (benchmarks/stability_map.py,
 docs/stability.md), run through the map's own set-up on the coarse silo.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """silofoam.sweep --extend: a finished case runs on to a later end time and
 is fitted again, and gives what a straight run to that time gives.
 

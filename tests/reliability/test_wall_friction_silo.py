@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Hele-Shaw wall friction on the coarse two-orifice silo: stable at and
 beyond the strength where the paper's explicit update became unstable.
 

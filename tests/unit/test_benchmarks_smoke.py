@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Every benchmark still runs (issue P): each script in benchmarks/ has a
 --smoke mode (the smallest mesh, a few steps, its own folder under
 benchmarks/_work, nothing in docs/ or benchmarks/results/) and must

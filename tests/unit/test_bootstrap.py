@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The set-up is complete before the first compile (issue K).
 
 etc/checkSourceTree must flag a source tree whose lnInclude folders are

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The structured conical-hopper grid (python/silofoam/conemesh.py).
 
 Checks the outline against the exact hopper, the orifice faces, positive

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """siloFlowRate on synthetic logs with a known slope.
 
 The grain volume falls as V(t) = V0 - Q t after a start-up transient, and

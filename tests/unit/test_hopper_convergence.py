@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """benchmarks/hopper_convergence.py: its Richardson fit, its table from a
 results file, its sweep commands and its flat-bottomed reference case
 (nothing is run)."""

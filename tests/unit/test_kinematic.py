@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Kinematic model: the fit recovers known parameters, the flux integral is
 the prescribed Q, and bad input is refused with a clear message."""
 

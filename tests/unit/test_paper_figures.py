@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """benchmarks/paper_figures.py with a resolution pair: the error bars and
 the tables from synthetic sweep results (nothing is run)."""
 

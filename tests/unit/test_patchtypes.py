@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """silofoam.patchtypes edits the patch types of a boundary file."""
 
 

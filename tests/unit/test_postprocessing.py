@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The engineer's outputs on synthetic data with known answers.
 
 - Janssen fit (siloWallLoads): data made from the planar law with K = 0.45

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The muI viscosity against the closed-form mu(I) law.
 
 granularRheometer imposes uniform simple shear U = (gammaDot y, 0, 0) and a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Silo geometry from siloDict: orifice edges on cell faces, clear errors
 for silos that cannot be built."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The stability map's cases (benchmarks/stability_map.py) can be set up at
 every preset (coarse, standard and the graded fast): every edit of a
 tutorial dictionary matches exactly once, silomesh accepts the geometry,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Sweep tool: Beverloo fit on synthetic data, case set-up and Slurm
 emission (nothing is run)."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Axisymmetric (wedge) silos: the hoop strain, the mesh and what refuses.
 
 1. The strain-rate invariant of mu(I) includes the hoop strain u_r/r.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Steady mu(I) flow down an inclined plane (Bagnold profile).
 
 A layer of depth h on a rough (no-slip) bed inclined at theta, periodic

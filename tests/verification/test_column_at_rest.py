@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """A grain column at rest in a closed-bottom box, open to the air at the top.
 
 The exact solution of the mu(I) model is u = 0 with lithostatic pressure

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The converged-step mode (PIMPLE consistent yes, nOuterCorrectors > 1;
 outerIterationMonitor.H, docs/numerics.md "Converged steps").
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The coulombWall velocity condition: a layer of grains sliding on an
 incline.
 

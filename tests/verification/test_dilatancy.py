@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Linear dilatancy on the Bagnold chute: grain mass, phi(I) and phi_g = 0.
 
 The periodic chute of test_bagnold (tan(theta) = 0.8, a 20 d layer) with

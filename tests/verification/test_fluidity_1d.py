@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """nonlocalFluidity: the g equation against its 1-D analytic solution.
 
 A channel between no-slip walls at y = +-h (periodic in x) under uniform

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The 30-degree conical hopper's flow rate follows the time step without
 the full time-derivative flux correction, and not with it (issue M,
 docs/numerics.md "Session 19"; at 45 degrees the correction only halves

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """nonlocalFluidity with A = 0 is the local mu(I) model, to round-off.
 
 The coarse two-orifice silo (N = 64) runs to t = 1 once with muI and once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Hagen-Poiseuille flow in a vertical pipe and in an annulus: the
 axisymmetric wedge, and a 3-D sector of the same cells, against the
 analytic profiles.

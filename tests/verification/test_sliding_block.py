@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Hele-Shaw wall friction on a sliding block of grains.
 
 A fully periodic box of grains (no gravity) at a uniform imposed pressure

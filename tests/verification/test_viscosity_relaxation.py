@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The grain viscosity relaxed between outer iterations (fvSolution
 relaxationFactors/fields nu1 W, viscosityRelaxation.H):
 nu <- W nu(U, p) + (1 - W) nu_prev, for muI and nonlocalFluidity.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The axisymmetric wedge against a 3-D quarter cylinder with an O-grid
 axis (issue M, verification item 3).
 

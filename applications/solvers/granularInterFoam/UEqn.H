@@ -1,3 +1,18 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2011-2019 OpenFOAM Foundation
+    Copyright (C) 2019 OpenCFD Ltd.
+    Copyright (C) 2026 siloFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of siloFoam, derived from OpenFOAM v1912's
+    interFoam/UEqn.H.  It is free software: you can
+    redistribute it and/or modify it under the terms of the GNU General
+    Public License as published by the Free Software Foundation, either
+    version 3 of the License, or (at your option) any later version.
+    siloFoam is distributed WITHOUT ANY WARRANTY; see the file LICENSE.
+\*---------------------------------------------------------------------------*/
     // Momentum, paper Eq. (1):
     //   d(rho U)/dt + div(rho U U) = -grad p + div(2 eta D) + rho g
     // with div(2 eta D) = div(eta grad U) + div(eta (grad U)^T), the second

@@ -1,3 +1,18 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2011-2019 OpenFOAM Foundation
+    Copyright (C) 2019 OpenCFD Ltd.
+    Copyright (C) 2026 siloFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of siloFoam, derived from OpenFOAM v1912's
+    interFoam/createFields.H.  It is free software: you can
+    redistribute it and/or modify it under the terms of the GNU General
+    Public License as published by the Free Software Foundation, either
+    version 3 of the License, or (at your option) any later version.
+    siloFoam is distributed WITHOUT ANY WARRANTY; see the file LICENSE.
+\*---------------------------------------------------------------------------*/
 // granularInterFoam: interFoam's createFields.H with the pressure p created
 // before the mixture and gravity split into a p_rgh part and an optional
 // explicit body force (ghSplit.H).

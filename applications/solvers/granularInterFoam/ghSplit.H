@@ -1,3 +1,15 @@
+/*---------------------------------------------------------------------------*\
+  siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 siloFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of siloFoam, which is free software: you can
+    redistribute it and/or modify it under the terms of the GNU General
+    Public License as published by the Free Software Foundation, either
+    version 3 of the License, or (at your option) any later version.
+    siloFoam is distributed WITHOUT ANY WARRANTY; see the file LICENSE.
+\*---------------------------------------------------------------------------*/
 // Gravity split for periodic (chute) flows: the component of g along the
 // unit vector bodyForceDirection (if given) is applied as an explicit body
 // force rho*gBody; the rest, gPerp, enters p_rgh = p - rho*gh as in interFoam.

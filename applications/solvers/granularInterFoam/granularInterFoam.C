@@ -6,9 +6,11 @@
      \\/     M anipulation  |
 -------------------------------------------------------------------------------
     Copyright (C) 2011-2017 OpenFOAM Foundation
+    Copyright (C) 2026 siloFoam developers
 -------------------------------------------------------------------------------
 License
-    This file is part of OpenFOAM.
+    This file is part of siloFoam, derived from OpenFOAM v1912's
+    interFoam/interFoam.C.
 
     OpenFOAM is free software: you can redistribute it and/or modify it
     under the terms of the GNU General Public License as published by

@@ -1,10 +1,17 @@
 /*---------------------------------------------------------------------------*\
   siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 siloFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of siloFoam, which is free software: you can
+    redistribute it and/or modify it under the terms of the GNU General
+    Public License as published by the Free Software Foundation, either
+    version 3 of the License, or (at your option) any later version.
+    siloFoam is distributed WITHOUT ANY WARRANTY; see the file LICENSE.
 \*---------------------------------------------------------------------------*/
 
 #include "muI.H"
-#include "granularCompat.H"
-#include "viscosityRelaxation.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -21,30 +28,9 @@ namespace viscosityModels
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-const Foam::dictionary& Foam::viscosityModels::muI::coeffs
-(
-    const dictionary& viscosityProperties
-) const
-{
-    const dictionary& dict =
-        viscosityProperties.optionalSubDict(typeName + "Coeffs");
-
-    if (&dict != &viscosityProperties)
-    {
-        wordList allowed(muIRheology::keywords);
-        allowed.append("writeFields");
-        granularEntryChecks::checkKeywords(dict, allowed);
-    }
-    return dict;
-}
-
-
 void Foam::viscosityModels::muI::calcNu()
 {
-    const volScalarField& p = muIRheology::confiningPressure
-    (
-        U_, typeName, viscosityProperties_.dictName()
-    );
+    const volScalarField& p = pressure();
 
     const volScalarField gammaDot(muIRheology::shearRate(U_));
 
@@ -114,67 +100,13 @@ Foam::viscosityModels::muI::muI
     const surfaceScalarField& phi
 )
 :
-    viscosityModel(name, viscosityProperties, U, phi),
-    rheology_
+    grainViscosityModel
     (
-        coeffs(viscosityProperties),
-        granularEntryChecks::readScalar
-        (
-            viscosityProperties, "rho", granularEntryChecks::range::gt(0)
-        )
-    ),
-    writeFields_(false),
-    nu_
-    (
-        IOobject
-        (
-            name,
-            U_.time().timeName(),
-            U_.db(),
-            IOobject::NO_READ,
-            IOobject::AUTO_WRITE
-        ),
-        U_.mesh(),
-        dimensionedScalar(dimViscosity, Zero)
+        typeName, wordList(), name, viscosityProperties, U, phi
     ),
     cappedFraction_(0)
 {
-    const dictionary& dict = coeffs(viscosityProperties);
-    if (dict.found("writeFields"))
-    {
-        writeFields_ = granularEntryChecks::readSwitch(dict, "writeFields");
-    }
-
     calcNu();
-}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-void Foam::viscosityModels::muI::correct()
-{
-    relaxedViscosityUpdate(nu_, [this]{ calcNu(); });
-}
-
-
-bool Foam::viscosityModels::muI::read(const dictionary& viscosityProperties)
-{
-    viscosityModel::read(viscosityProperties);
-
-    const dictionary& dict = coeffs(viscosityProperties);
-    rheology_.read
-    (
-        dict,
-        granularEntryChecks::readScalar
-        (
-            viscosityProperties, "rho", granularEntryChecks::range::gt(0)
-        )
-    );
-    writeFields_ =
-        dict.found("writeFields")
-     && granularEntryChecks::readSwitch(dict, "writeFields");
-
-    return true;
 }
 
 

@@ -1,6 +1,15 @@
 /*---------------------------------------------------------------------------*\
   siloFoam: granular flow out of silos with OpenFOAM
 -------------------------------------------------------------------------------
+    Copyright (C) 2026 siloFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of siloFoam, which is free software: you can
+    redistribute it and/or modify it under the terms of the GNU General
+    Public License as published by the Free Software Foundation, either
+    version 3 of the License, or (at your option) any later version.
+    siloFoam is distributed WITHOUT ANY WARRANTY; see the file LICENSE.
+-------------------------------------------------------------------------------
 Class
     Foam::viscosityModels::muI
 
@@ -59,9 +68,7 @@ SourceFiles
 #ifndef viscosityModels_muI_H
 #define viscosityModels_muI_H
 
-#include "viscosityModel.H"
-#include "muIRheology.H"
-#include "volFields.H"
+#include "grainViscosityModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -76,18 +83,9 @@ namespace viscosityModels
 
 class muI
 :
-    public viscosityModel
+    public grainViscosityModel
 {
     // Private Data
-
-        //- The local rheology (coefficients and kernels)
-        muIRheology rheology_;
-
-        //- Write I, muI and etaCapped fields
-        bool writeFields_;
-
-        //- Kinematic viscosity eta_c/rho
-        volScalarField nu_;
 
         //- Fraction of grain cells at the viscosity cap (last correct)
         scalar cappedFraction_;
@@ -95,11 +93,8 @@ class muI
 
     // Private Member Functions
 
-        //- The coefficient dictionary, keyword-checked
-        const dictionary& coeffs(const dictionary& viscosityProperties) const;
-
         //- Update nu_ from the registered pressure and U
-        void calcNu();
+        virtual void calcNu();
 
         //- Write the diagnostic fields (I, muI, etaCapped)
         void writeDiagnostics
@@ -133,28 +128,8 @@ public:
 
     // Member Functions
 
-        //- The rheology
-        const muIRheology& rheology() const { return rheology_; }
-
         //- Fraction of grain cells at the cap at the last correct()
         scalar cappedFraction() const { return cappedFraction_; }
-
-        //- Return the laminar viscosity
-        virtual tmp<volScalarField> nu() const { return nu_; }
-
-        //- Return the laminar viscosity for patch
-        virtual tmp<scalarField> nu(const label patchi) const
-        {
-            return nu_.boundaryField()[patchi];
-        }
-
-        //- Correct the laminar viscosity, relaxed towards the previous
-        //  outer iteration's where fvSolution relaxationFactors/fields
-        //  names this field (viscosityRelaxation.H)
-        virtual void correct();
-
-        //- Read transportProperties dictionary
-        virtual bool read(const dictionary& viscosityProperties);
 };
 
 

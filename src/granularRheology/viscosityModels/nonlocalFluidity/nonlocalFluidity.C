@@ -1,10 +1,17 @@
 /*---------------------------------------------------------------------------*\
   siloFoam: granular flow out of silos with OpenFOAM
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 siloFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of siloFoam, which is free software: you can
+    redistribute it and/or modify it under the terms of the GNU General
+    Public License as published by the Free Software Foundation, either
+    version 3 of the License, or (at your option) any later version.
+    siloFoam is distributed WITHOUT ANY WARRANTY; see the file LICENSE.
 \*---------------------------------------------------------------------------*/
 
 #include "nonlocalFluidity.H"
-#include "granularCompat.H"
-#include "viscosityRelaxation.H"
 #include "fieldChecks.H"
 #include "fvm.H"
 #include "wallFvPatch.H"
@@ -26,27 +33,6 @@ namespace viscosityModels
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-const Foam::dictionary& Foam::viscosityModels::nonlocalFluidity::coeffs
-(
-    const dictionary& viscosityProperties
-) const
-{
-    const dictionary& dict =
-        viscosityProperties.optionalSubDict(typeName + "Coeffs");
-
-    if (&dict != &viscosityProperties)
-    {
-        wordList allowed(muIRheology::keywords);
-        allowed.append
-        (
-            wordList({"A", "xiMax", "writeFields", "wallFluidity"})
-        );
-        granularEntryChecks::checkKeywords(dict, allowed);
-    }
-    return dict;
-}
-
-
 void Foam::viscosityModels::nonlocalFluidity::readNonlocal
 (
     const dictionary& dict
@@ -56,7 +42,6 @@ void Foam::viscosityModels::nonlocalFluidity::readNonlocal
 
     A_ = readScalar(dict, "A", range::ge(0));
     xiMax_ = readScalar(dict, "xiMax", range::gt(0));
-    writeFields_ = dict.found("writeFields") && readSwitch(dict, "writeFields");
 
     if (A_ > 0 && !(rheology_.dMu() > 0))
     {
@@ -164,16 +149,6 @@ void Foam::viscosityModels::nonlocalFluidity::setLocalWallFluidity()
             gp == gLoc_.boundaryField()[patchi].patchInternalField();
         }
     }
-}
-
-
-const Foam::volScalarField&
-Foam::viscosityModels::nonlocalFluidity::pressure() const
-{
-    return muIRheology::confiningPressure
-    (
-        U_, typeName, viscosityProperties_.dictName()
-    );
 }
 
 
@@ -332,32 +307,18 @@ Foam::viscosityModels::nonlocalFluidity::nonlocalFluidity
     const surfaceScalarField& phi
 )
 :
-    viscosityModel(name, viscosityProperties, U, phi),
-    rheology_
+    grainViscosityModel
     (
-        coeffs(viscosityProperties),
-        granularEntryChecks::readScalar
-        (
-            viscosityProperties, "rho", granularEntryChecks::range::gt(0)
-        )
+        typeName,
+        wordList({"A", "xiMax", "wallFluidity"}),
+        name,
+        viscosityProperties,
+        U,
+        phi
     ),
     A_(0),
     xiMax_(1),
-    writeFields_(false),
     wallFluidity_(readWallFluidity(coeffs(viscosityProperties))),
-    nu_
-    (
-        IOobject
-        (
-            name,
-            U_.time().timeName(),
-            U_.db(),
-            IOobject::NO_READ,
-            IOobject::AUTO_WRITE
-        ),
-        U_.mesh(),
-        dimensionedScalar(dimViscosity, Zero)
-    ),
     g_
     (
         IOobject
@@ -423,28 +384,14 @@ Foam::viscosityModels::nonlocalFluidity::nonlocalFluidity
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::viscosityModels::nonlocalFluidity::correct()
-{
-    relaxedViscosityUpdate(nu_, [this]{ calcNu(); });
-}
-
-
 bool Foam::viscosityModels::nonlocalFluidity::read
 (
     const dictionary& viscosityProperties
 )
 {
-    viscosityModel::read(viscosityProperties);
+    grainViscosityModel::read(viscosityProperties);
 
     const dictionary& dict = coeffs(viscosityProperties);
-    rheology_.read
-    (
-        dict,
-        granularEntryChecks::readScalar
-        (
-            viscosityProperties, "rho", granularEntryChecks::range::gt(0)
-        )
-    );
     readNonlocal(dict);
     if (readWallFluidity(dict) != wallFluidity_)
     {

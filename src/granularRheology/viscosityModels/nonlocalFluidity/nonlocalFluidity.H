@@ -1,6 +1,15 @@
 /*---------------------------------------------------------------------------*\
   siloFoam: granular flow out of silos with OpenFOAM
 -------------------------------------------------------------------------------
+    Copyright (C) 2026 siloFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of siloFoam, which is free software: you can
+    redistribute it and/or modify it under the terms of the GNU General
+    Public License as published by the Free Software Foundation, either
+    version 3 of the License, or (at your option) any later version.
+    siloFoam is distributed WITHOUT ANY WARRANTY; see the file LICENSE.
+-------------------------------------------------------------------------------
 Class
     Foam::viscosityModels::nonlocalFluidity
 
@@ -83,9 +92,7 @@ SourceFiles
 #ifndef viscosityModels_nonlocalFluidity_H
 #define viscosityModels_nonlocalFluidity_H
 
-#include "viscosityModel.H"
-#include "muIRheology.H"
-#include "volFields.H"
+#include "grainViscosityModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -100,12 +107,9 @@ namespace viscosityModels
 
 class nonlocalFluidity
 :
-    public viscosityModel
+    public grainViscosityModel
 {
     // Private Data
-
-        //- The local rheology (coefficients and kernels)
-        muIRheology rheology_;
 
         //- Nonlocal amplitude A (xi = A d sqrt(...))
         scalar A_;
@@ -113,14 +117,8 @@ class nonlocalFluidity
         //- Cap on the cooperativity length xi
         scalar xiMax_;
 
-        //- Write fluidityLocal, xi and fluidityRatio
-        bool writeFields_;
-
         //- The condition on g at walls: zero, zeroGradient or local
         word wallFluidity_;
-
-        //- Kinematic viscosity eta*/rho
-        volScalarField nu_;
 
         //- Fluidity g (the paper's g) [1/s]
         volScalarField g_;
@@ -133,9 +131,6 @@ class nonlocalFluidity
 
 
     // Private Member Functions
-
-        //- The coefficient dictionary, keyword-checked
-        const dictionary& coeffs(const dictionary& viscosityProperties) const;
 
         //- Read A, xiMax and writeFields and check them
         void readNonlocal(const dictionary& coeffs);
@@ -157,11 +152,8 @@ class nonlocalFluidity
         //- wallFluidity local: g on the walls = g_loc of the wall cells
         void setLocalWallFluidity();
 
-        //- The registered pressure (FatalError if absent)
-        const volScalarField& pressure() const;
-
         //- Update gLoc_, xi_, g_ and nu_
-        void calcNu();
+        virtual void calcNu();
 
         //- nu_ = p+/g/rho, capped at etaMax, from the current g
         void nuFromFluidity(const volScalarField& p);
@@ -191,25 +183,8 @@ public:
 
     // Member Functions
 
-        //- The rheology
-        const muIRheology& rheology() const { return rheology_; }
-
         //- The fluidity g
         const volScalarField& fluidity() const { return g_; }
-
-        //- Return the laminar viscosity
-        virtual tmp<volScalarField> nu() const { return nu_; }
-
-        //- Return the laminar viscosity for patch
-        virtual tmp<scalarField> nu(const label patchi) const
-        {
-            return nu_.boundaryField()[patchi];
-        }
-
-        //- Correct the laminar viscosity (one solve for g when A > 0),
-        //  relaxed towards the previous outer iteration's where fvSolution
-        //  relaxationFactors/fields names this field (viscosityRelaxation.H)
-        virtual void correct();
 
         //- Read transportProperties dictionary
         virtual bool read(const dictionary& viscosityProperties);
