@@ -538,3 +538,15 @@ def test_gravity_out_of_range(prior_run, case_dir):
         f.write(s2)
     refused(case_dir, ["constant/g", "'value'", "1e+300", "[0, 1e+15]"],
             changed=("constant/g",))
+
+
+@pytest.mark.parametrize("phases", ["(grains)", "(grains air water)"],
+                         ids=["one", "three"])
+def test_phases_not_two(prior_run, case_dir, phases):
+    copy_prior(prior_run, case_dir)
+    tp, _ = model_dicts("muI")
+    tp["phases"] = phases
+    write_dict(os.path.join(case_dir, "constant", TP), tp)
+    n = len(phases.split())
+    refused(case_dir, [TP, "'phases'", "names %d phases" % n,
+                       "allowed: two"], changed=("constant/" + TP,))

@@ -43,6 +43,37 @@ void checkEntry
 
 const range counts(range::closed(1, 1000));
 
+//- constant/transportProperties, unregistered, so that the mixture's own
+//  copy is not disturbed
+IOobject transportPropertiesIO(const fvMesh& mesh)
+{
+    return IOobject
+    (
+        "transportProperties",
+        mesh.time().constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+//- The entry 'phases' of transportProperties: two phase names, or a
+//  FatalIOError
+wordList twoPhases(const dictionary& dict)
+{
+    const wordList phases(dict.get<wordList>("phases"));
+    if (phases.size() != 2)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'phases' in dictionary " << dict.name() << " = "
+            << phases << " names " << phases.size() << " phases." << nl
+            << "    allowed: two, the grains first, e.g. (grains air)" << nl
+            << exit(FatalIOError);
+    }
+    return phases;
+}
+
 } // End anonymous namespace
 
 
@@ -155,28 +186,11 @@ void Foam::startupChecks::checkSolutionControls
 
 void Foam::startupChecks::checkPhaseFraction(const fvMesh& mesh)
 {
-    // The phase fraction alpha.<first phase> as the mixture will read it,
-    // unregistered, so that the mixture's own copy is not disturbed
-    const IOdictionary transportProperties
+    // The phase fraction alpha.<first phase> as the mixture will read it
+    const wordList phases
     (
-        IOobject
-        (
-            "transportProperties",
-            mesh.time().constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
+        twoPhases(IOdictionary(transportPropertiesIO(mesh)))
     );
-    const wordList phases(transportProperties.get<wordList>("phases"));
-    if (phases.size() != 2)
-    {
-        FatalIOErrorInFunction(transportProperties)
-            << "Entry 'phases' in dictionary " << transportProperties.name()
-            << " = " << phases << ": expected two phases (grains air)" << nl
-            << exit(FatalIOError);
-    }
     const volScalarField alpha
     (
         IOobject
@@ -228,28 +242,9 @@ void Foam::startupChecks::checkPhaseFraction(const fvMesh& mesh)
 
 void Foam::startupChecks::checkTransportProperties(const fvMesh& mesh)
 {
-    const IOdictionary dict
-    (
-        IOobject
-        (
-            "transportProperties",
-            mesh.time().constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false                   // not registered: the mixture reads it
-        )
-    );
+    const IOdictionary dict(transportPropertiesIO(mesh));
 
-    const wordList phases(dict.get<wordList>("phases"));
-    if (phases.size() != 2)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'phases' in dictionary " << dict.name() << " = "
-            << phases << " names " << phases.size() << " phases." << nl
-            << "    allowed: two, the grains first, e.g. (grains air)" << nl
-            << exit(FatalIOError);
-    }
+    const wordList phases(twoPhases(dict));
 
     const range positive(range::gt(0));
     for (const word& phase : phases)
