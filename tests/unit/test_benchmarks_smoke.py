@@ -29,6 +29,7 @@ EXPECT = {
     "hopper_convergence.py": "| flat (blockMesh, expansion 1.3) | ",
     "hopper_time_step.sh": "smoke_hopper_time_step (hopper, dt 0.025, "
                            "norelax uncorrected cells12): wall",
+    "outer_loop_convergence.py": "| 16, nu1 relaxed by 0.7 | ",
     "paper_figures.py": "| mu(I), medium friction | ",
     "parallel_speedup.sh": "speed-up",
     "silo_case.sh": "mass balance: max relative error",

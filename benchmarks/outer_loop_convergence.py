@@ -1,0 +1,138 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""How far each time step's outer loop is from converged, side by side.
+
+The two-orifice silo of the tutorials (W = 9.375 d, L = 18.75 d, medium
+friction) at a preset's mesh and steps, run by ``silofoam.sweep dip`` with
+one element of the outer loop changed per variant: the number of outer
+iterations, the grain viscosity's relaxation between them (fvSolution
+relaxationFactors/fields nu1) and the form of the eta_max cap (muI
+etaMaxCap min or harmonic).  For each variant the table gives, over the
+steps in the window [--from, --end], what the last outer iteration of a
+step still changes: the median and the 90th percentile of the U initial
+residual and of the eta change (max |nu_k - nu_(k-1)| / max nu over the
+grain cells, outerIterationMonitor), and the flow rate Q-hat over the
+same window with its fit error.  A loop that converges shows its last
+iteration's changes fall as the iterations rise; a loop that circles
+shows them flat.
+
+    benchmarks/outer_loop_convergence.py                # fast, t = 0 ... 8
+    benchmarks/outer_loop_convergence.py --preset accurate --end 10 --from 6
+    benchmarks/outer_loop_convergence.py --smoke        # a few steps
+
+Writes benchmarks/results/outer_loop_convergence.md (not with --smoke)
+and prints the table.  Runs one case at a time (--jobs for more).
+"""
+
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+#: (label, sweep options): the variants, each one change from the first
+VARIANTS = [
+    ("4 outer iterations", ["--outer-iterations", "4"]),
+    ("8 outer iterations", ["--outer-iterations", "8"]),
+    ("16 outer iterations", ["--outer-iterations", "16"]),
+    ("32 outer iterations", ["--outer-iterations", "32"]),
+    ("16, nu1 relaxed by 0.7", ["--outer-iterations", "16",
+                                "--eta-relaxation", "0.7"]),
+    ("16, nu1 relaxed by 0.5", ["--outer-iterations", "16",
+                                "--eta-relaxation", "0.5"]),
+    ("16, nu1 relaxed by 0.3", ["--outer-iterations", "16",
+                                "--eta-relaxation", "0.3"]),
+    ("8, etaMaxCap harmonic", ["--outer-iterations", "8",
+                               "--eta-max-cap", "harmonic"]),
+    ("16, etaMaxCap harmonic", ["--outer-iterations", "16",
+                                "--eta-max-cap", "harmonic"]),
+]
+SMOKE_VARIANTS = [VARIANTS[0], VARIANTS[4]]
+
+STEP = re.compile(r"^Time = (\S+)$", re.M)
+OUTER = re.compile(r"^Outer iterations: (\d+) of (\d+), residuals U (\S+), "
+                   r"p_rgh (\S+), eta change (\S+)", re.M)
+
+
+def last_iterations(log, t_from):
+    """(U residual, eta change) of each step's last outer iteration at
+    t >= t_from, from a granularInterFoam log."""
+    text = open(log).read()
+    times = [(m.start(), float(m.group(1))) for m in STEP.finditer(text)]
+    out = []
+    for m in OUTER.finditer(text):
+        t = max((tt for pos, tt in times if pos < m.start()), default=None)
+        if t is not None and t >= t_from - 1e-9:
+            out.append((float(m.group(3)), float(m.group(5))))
+    return np.array(out).reshape(-1, 2)
+
+
+def run_variant(label, options, a, top):
+    folder = os.path.join(top, re.sub(r"[^A-Za-z0-9]+", "_", label).strip("_"))
+    cmd = [sys.executable, "-m", "silofoam.sweep", "dip", "--values",
+           "18.75", "--preset", a.preset, "--end-time", repr(a.end),
+           "--skip", repr(a.t_from), "--dir", folder, "--jobs", "1"] + options
+    if os.path.isdir(folder) and not a.smoke:
+        cmd.append("--extend")
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode:
+        raise SystemExit("outer_loop_convergence: %s failed:\n%s%s"
+                         % (label, r.stdout[-2000:], r.stderr[-2000:]))
+    case = os.path.join(folder, "separation_18.75")
+    res = last_iterations(os.path.join(case, "log.granularInterFoam"),
+                          a.t_from)
+    q = json.load(open(os.path.join(case, "flowRate.json")))
+    return dict(label=label, steps=len(res),
+                U=np.percentile(res[:, 0], [50, 90]).tolist(),
+                eta=np.percentile(res[:, 1], [50, 90]).tolist(),
+                Q=q["Q_hat"], Q_err=q["Q_hat_stderr"], steady=q["steady"])
+
+
+def table(rows, a):
+    lines = ["| variant | steps | U residual, median / 90 %% | eta change, "
+             "median / 90 %% | Q-hat (t = %g … %g) |" % (a.t_from, a.end),
+             "|---|---|---|---|---|"]
+    for r in rows:
+        lines.append("| %s | %d | %.2g / %.2g | %.3g / %.3g | %.2f ± %.2f%s |"
+                     % (r["label"], r["steps"], r["U"][0], r["U"][1],
+                        r["eta"][0], r["eta"][1], r["Q"], r["Q_err"],
+                        "" if r["steady"] else " †"))
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--preset", default="fast")
+    ap.add_argument("--end", type=float, default=8.0)
+    ap.add_argument("--from", dest="t_from", type=float, default=4.0)
+    ap.add_argument("--smoke", action="store_true")
+    a = ap.parse_args(argv)
+    variants = VARIANTS
+    if a.smoke:
+        a.end, a.t_from, variants = 0.3, 0.1, SMOKE_VARIANTS
+    top = os.path.join(HERE, "_work", "outer_loop_convergence_" + a.preset
+                       + ("_smoke" if a.smoke else ""))
+    if a.smoke:
+        shutil.rmtree(top, ignore_errors=True)
+    rows = [run_variant(label, opts, a, top) for label, opts in variants]
+    text = table(rows, a)
+    print(text)
+    if not a.smoke:
+        out = os.path.join(HERE, "results", "outer_loop_convergence.md")
+        with open(out, "w") as f:
+            f.write("# The outer loop's last iteration, preset %s\n\n"
+                    "benchmarks/outer_loop_convergence.py --preset %s "
+                    "--end %g --from %g; † not steady.\n\n%s\n"
+                    % (a.preset, a.preset, a.end, a.t_from, text))
+        print("wrote", out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
