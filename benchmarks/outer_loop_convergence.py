@@ -9,8 +9,10 @@ relaxationFactors/fields nu1) and the form of the eta_max cap (muI
 etaMaxCap min or harmonic).  For each variant the table gives, over the
 steps in the window [--from, --end], what the last outer iteration of a
 step still changes: the median and the 90th percentile of the U initial
-residual and of the eta change (max |nu_k - nu_(k-1)| / max nu over the
-grain cells, outerIterationMonitor), and the flow rate Q-hat over the
+residual, of the eta change (max |nu_k - nu_(k-1)| / max nu over the
+grain cells, outerIterationMonitor) and of the mean change per grain
+cell (|nu_k - nu_(k-1)| / max(nu_k, nu_(k-1))), the median of the
+largest change per cell, and the flow rate Q-hat over the
 same window with its fit error.  A loop that converges shows its last
 iteration's changes fall as the iterations rise; a loop that circles
 shows them flat.
@@ -57,20 +59,23 @@ SMOKE_VARIANTS = [VARIANTS[0], VARIANTS[4]]
 
 STEP = re.compile(r"^Time = (\S+)$", re.M)
 OUTER = re.compile(r"^Outer iterations: (\d+) of (\d+), residuals U (\S+), "
-                   r"p_rgh (\S+), eta change (\S+)", re.M)
+                   r"p_rgh (\S+), eta change (\S+) \(per grain cell: mean "
+                   r"(\S+), max (\S+)\)", re.M)
 
 
 def last_iterations(log, t_from):
-    """(U residual, eta change) of each step's last outer iteration at
-    t >= t_from, from a granularInterFoam log."""
+    """(U residual, eta change, mean and max change per grain cell) of
+    each step's last outer iteration at t >= t_from, from a
+    granularInterFoam log."""
     text = open(log).read()
     times = [(m.start(), float(m.group(1))) for m in STEP.finditer(text)]
     out = []
     for m in OUTER.finditer(text):
         t = max((tt for pos, tt in times if pos < m.start()), default=None)
         if t is not None and t >= t_from - 1e-9:
-            out.append((float(m.group(3)), float(m.group(5))))
-    return np.array(out).reshape(-1, 2)
+            out.append((float(m.group(3)), float(m.group(5)),
+                        float(m.group(6)), float(m.group(7).rstrip(","))))
+    return np.array(out).reshape(-1, 4)
 
 
 def run_variant(label, options, a, top):
@@ -91,18 +96,23 @@ def run_variant(label, options, a, top):
     return dict(label=label, steps=len(res),
                 U=np.percentile(res[:, 0], [50, 90]).tolist(),
                 eta=np.percentile(res[:, 1], [50, 90]).tolist(),
+                cell_mean=np.percentile(res[:, 2], [50, 90]).tolist(),
+                cell_max=np.median(res[:, 3]),
                 Q=q["Q_hat"], Q_err=q["Q_hat_stderr"], steady=q["steady"])
 
 
 def table(rows, a):
     lines = ["| variant | steps | U residual, median / 90 %% | eta change, "
-             "median / 90 %% | Q-hat (t = %g … %g) |" % (a.t_from, a.end),
-             "|---|---|---|---|---|"]
+             "median / 90 %% | per-cell change, mean: median / 90 %% | "
+             "per-cell change, max: median | Q-hat (t = %g … %g) |"
+             % (a.t_from, a.end), "|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append("| %s | %d | %.2g / %.2g | %.3g / %.3g | %.2f ± %.2f%s |"
+        lines.append("| %s | %d | %.2g / %.2g | %.3g / %.3g | %.3g / %.3g | "
+                     "%.3g | %.2f ± %.2f%s |"
                      % (r["label"], r["steps"], r["U"][0], r["U"][1],
-                        r["eta"][0], r["eta"][1], r["Q"], r["Q_err"],
-                        "" if r["steady"] else " †"))
+                        r["eta"][0], r["eta"][1], r["cell_mean"][0],
+                        r["cell_mean"][1], r["cell_max"], r["Q"],
+                        r["Q_err"], "" if r["steady"] else " †"))
     return "\n".join(lines)
 
 

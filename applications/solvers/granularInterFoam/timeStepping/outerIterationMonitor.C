@@ -67,6 +67,8 @@ Foam::outerIterationMonitor::outerIterationMonitor
     nuPrev_(),
     nIter_(0),
     etaChange_(0),
+    cellChangeMean_(0),
+    cellChangeMax_(0),
     lastNIter_(0),
     failed_(false),
     nFailedInARow_(0)
@@ -102,17 +104,31 @@ void Foam::outerIterationMonitor::recordViscosityChange()
     const scalarField& nu = nu_.primitiveField();
     const scalarField& a = alpha_.primitiveField();
     scalar change = 0, scale = SMALL;
+    scalar cellSum = 0, cellMax = 0, nGrain = 0;
     forAll(nu, celli)
     {
         if (a[celli] > 0.5)
         {
-            change = max(change, mag(nu[celli] - nuPrev_[celli]));
+            const scalar d = mag(nu[celli] - nuPrev_[celli]);
+            change = max(change, d);
             scale = max(scale, nu[celli]);
+            // relative to the larger of the two: in [0, 1], also where
+            // one of them is 0 (grains at p <= 0)
+            const scalar cell =
+                d/max(max(nu[celli], nuPrev_[celli]), VSMALL);
+            cellSum += cell;
+            cellMax = max(cellMax, cell);
+            nGrain += 1;
         }
     }
     reduce(change, maxOp<scalar>());
     reduce(scale, maxOp<scalar>());
+    reduce(cellMax, maxOp<scalar>());
+    reduce(cellSum, sumOp<scalar>());
+    reduce(nGrain, sumOp<scalar>());
     etaChange_ = change/scale;
+    cellChangeMean_ = cellSum/max(nGrain, scalar(1));
+    cellChangeMax_ = cellMax;
 
     // The first outer iteration compares with the previous step's eta
     SolverPerformance<scalar> sp("outerIterationMonitor", nu_.name());
@@ -153,6 +169,8 @@ bool Foam::outerIterationMonitor::endStep(const pimpleControl& pimple)
     Info<< "Outer iterations: " << nIter_ << " of " << maxIter_
         << ", residuals U " << resU << ", p_rgh " << resP
         << ", eta change " << etaChange_
+        << " (per grain cell: mean " << cellChangeMean_
+        << ", max " << cellChangeMax_ << ')'
         << (failed_ ? "  NOT CONVERGED: the next deltaT is halved" : "")
         << endl;
 

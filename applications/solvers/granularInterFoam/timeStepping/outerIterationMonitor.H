@@ -42,7 +42,11 @@ Description
     \endverbatim
 
     Every step ends with one line: the outer iterations used, the last
-    initial residuals of U and p_rgh and dEta.  A step that used the whole
+    initial residuals of U and p_rgh and dEta, and the change per grain
+    cell, |nu_k - nu_(k-1)|/max(nu_k, nu_(k-1)), as its mean and max
+    (dEta weighs a
+    change by nu/max(nu), which in a silo is nu/etaMax: it understates
+    the flowing zone; the per-cell change does not).  A step that used the whole
     limit without meeting the criteria is reported, and the next step's
     deltaT is halved (granularInterFoam.C).  After maxFailures (10) such
     steps in a row the run stops with the residuals named: it never creeps
@@ -91,6 +95,11 @@ class outerIterationMonitor
         //- Outer iterations of this step, and the last viscosity change
         label nIter_;
         scalar etaChange_;
+
+        //- The last change per grain cell, relative to the larger of
+        //  nu_k and nu_(k-1): mean and max over the grain cells
+        scalar cellChangeMean_;
+        scalar cellChangeMax_;
 
         //- Outer iterations of the last completed step
         label lastNIter_;
