@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Error against wall time for uniform and graded silo meshes (issue J).
+"""Error against wall time for uniform and graded silo meshes.
 
     benchmarks/accuracy_per_second.py run   [--only NAME,...] [--orifices 1|2]
     benchmarks/accuracy_per_second.py table
@@ -27,9 +27,9 @@ viscosity; presets converged8 and converged16), and with the courant
 scheme (the same with the zero wall traction of the transpose term, no
 time-derivative flux correction and dt by maxCo up to 0.025; presets
 fast, courant32 and courant48; accurate is 40 orifice cells with 8
-outer iterations; docs/numerics.md "Session 10" to "Session 12").
+outer iterations; docs/numerics.md "2026-12-15" to "2026-12-19").
 Studies, run only with --only (docs/accuracy.md "The families' limits",
-docs/numerics.md "Session 13"): linear16 … linear48 (the uniform presets'
+docs/numerics.md "2026-12-19"): linear16 … linear48 (the uniform presets'
 linear face viscosity on graded meshes), accurate20/30/60 (accurate's
 scheme at other orifice cells), accurate60_outer16 and the maxDeltaT 0.01
 checks at 32 cells; their entries that differ from the preset's are
@@ -98,7 +98,7 @@ CONFIGS["accurate60_outer16"] = (
 #: the uniform family's discretisation on graded meshes: the courant
 #: scheme with the linear face viscosity of the uniform presets (appended
 #: to presetNumerics after silomesh), at orifice resolutions no uniform
-#: mesh reaches (issue J: why the two families' Q0 differ)
+#: mesh reaches (orifice-resolving meshes: why the two families' Q0 differ)
 LINEAR = {"presetNumerics": "faceViscosity   linear;\n"}
 for _n in (16, 24, 32, 48):
     CONFIGS["linear%d" % _n] = (
@@ -303,7 +303,7 @@ def plot(summary):
         ax.plot([t], [target], "k*")
     ax.set_xlabel("wall time [s], serial")
     ax.set_ylabel(r"$|\hat Q - Q_0|/Q_0$ [%]")
-    ax.set_title("stars: issue J's targets (5 % in 95 s, 2 % in 15 min)",
+    ax.set_title("stars: the orifice-resolving mesh targets (5 % in 95 s, 2 % in 15 min)",
                  fontsize=8)
     ax.legend(fontsize=7)
     fig.tight_layout()

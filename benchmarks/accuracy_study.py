@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Accuracy against wall time: grid series of the standard silos (issue G).
+"""Accuracy against wall time: grid series of the standard silos.
 
     benchmarks/accuracy_study.py run   [--series NAME,...]
     benchmarks/accuracy_study.py table

@@ -1,7 +1,7 @@
 #!/bin/bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 #------------------------------------------------------------------------------
-# Full drain (issue H, benchmark, not CI): a silo runs until it is empty or
+# Full drain (the reliability work, benchmark, not CI): a silo runs until it is empty or
 # jammed, with no intervention, and its grain mass balance must close.
 #
 #   benchmarks/full_drain.sh [PRESET [TUTORIAL [QSTOP]]]

@@ -3,7 +3,7 @@
 #------------------------------------------------------------------------------
 # The two-orifice silo with or without Hele-Shaw wall friction under one
 # time scheme and its variants, for the table of docs/numerics.md
-# "Session 15: the Hele-Shaw effect depends on the time scheme".
+# "2026-12-20: the Hele-Shaw effect depends on the time scheme".
 #
 #   benchmarks/hele_shaw_schemes.sh NAME SCHEME N F [VARIANT ...]
 #   e.g. benchmarks/hele_shaw_schemes.sh vl_F viscousLimit 96 0.0333333

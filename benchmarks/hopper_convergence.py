@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The conical hopper's half-angle sweep against its cells, its outer
-iterations and the eta cap (issue M).
+iterations and the eta cap.
 
     benchmarks/hopper_convergence.py run   [--only LEVEL,...] [--jobs 2]
     benchmarks/hopper_convergence.py table
@@ -14,12 +14,12 @@ orifice, for each muI etaMaxCap (min, the default, and harmonic), plus
 checks of the outer loop: 16 iterations (min at n = 48, harmonic at
 n = 40), and the 4 iterations of the fast / courant32 / courant48 presets
 at n = 40 (min), which put the hopper on another state (docs/numerics.md
-"Session 17"), and of the time step: the largest step 0.025 divided by
+"2026-12-20"), and of the time step: the largest step 0.025 divided by
 2, 4 and 8 (harmonic at n = 16), by 2 at n = 32 and with
 min at n = 16, which moves the hopper's flow rate by tens of per cent
-("Session 18").  RELAXED: session 22's series with the viscosity relaxed
+("2026-12-20").  RELAXED: the 2026-12-21 series with the viscosity relaxed
 between 32 outer iterations (the conicalHopper tutorial's loop since
-session 21), n = 16, 32, 48; 15 degrees relaxed by 0.2 (which silomesh
+2026-12-21), n = 16, 32, 48; 15 degrees relaxed by 0.2 (which silomesh
 asks below 30 degrees), and 64-iteration checks at 30 and 15 degrees.
 FLAT: the flat-bottomed cylinder of the same size (a
 blockMesh wedge, the graded entries with expansion ratio 1.3, as the
@@ -86,9 +86,9 @@ DT = 0.025
 #: name: (cells across the orifice, outer iterations, etaMaxCap, largest
 #: time step, what it checks, ddtFluxCorrection)
 LEVELS = {}
-#: the full flux correction's levels (session 19): (n, largest dt)
+#: the full flux correction's levels (2026-12-20): (n, largest dt)
 FULL = ((16, DT), (16, 0.00625), (32, DT), (32, 0.0125))
-#: the relaxed loop's levels (session 22): name -> (n, outer iterations,
+#: the relaxed loop's levels (2026-12-21): name -> (n, outer iterations,
 #: the viscosity's relaxation factor, half-angles); harmonic cap, the full
 #: flux correction, the presets' step
 RELAXED = {}
@@ -119,7 +119,7 @@ def _relaxed_levels():
 def _levels():
     """The study's levels: sessions 17 and 18's grid series of each cap
     and their checks, all without the time-derivative flux correction
-    (none), and session 19's with the full one, silomesh's hopper
+    (none), and the 2026-12-20 series with the full one, silomesh's hopper
     default."""
     LEVELS.clear()
     for cap in CAPS:
@@ -134,7 +134,7 @@ def _levels():
                             "none")
     LEVELS["harmonic_n40_outer16"] = (40, 16, "harmonic", DT,
                                       "outer iterations: 16", "none")
-    # the time step (session 18): the same cases with dt halved
+    # the time step (2026-12-20): the same cases with dt halved
     for cap, n, dt in (("harmonic", 16, 0.0125), ("harmonic", 16, 0.00625),
                        ("harmonic", 16, 0.003125), ("harmonic", 32, 0.0125),
                        ("min", 16, 0.0125)):
@@ -206,8 +206,8 @@ def sweep_argv(name):
         argv += ["--orifice-cells", str(n)]
     # always given, so that each level's numbers do not change with the
     # conicalHopper tutorial the sweep copies (its step was 0.003125 in
-    # session 18; its correction is silomesh's hopper default; since
-    # session 21 it relaxes the viscosity by 0.3 with 32 outer iterations,
+    # 2026-12-20; its correction is silomesh's hopper default; since
+    # 2026-12-21 it relaxes the viscosity by 0.3 with 32 outer iterations,
     # and these levels were measured without that relaxation)
     argv += ["--outer-iterations", str(outer), "--eta-relaxation", "1",
              "--max-delta-t", repr(dt), "--ddt-flux-correction", ddt]
@@ -463,14 +463,14 @@ def time_step_lines(results):
     if not rows:
         return []
     return ["", "## The time step (8 outer iterations, no flux correction: "
-            "session 18)", "",
+            "2026-12-20)", "",
             "| θ | cap | n | largest Δt | Q̂ | against Δt = %g at the same "
             "n and cap | mean last U residual | mean η change | wall s |"
             % DT, "|---|---|---|---|---|---|---|---|---|"] + rows
 
 
 def full_lines(results):
-    """Session 19's table: Q_hat with the full flux correction at each
+    """the 2026-12-20 table: Q_hat with the full flux correction at each
     (n, dt) of FULL, the change with the step at each n and with the
     cells at the presets' step."""
     levels = [(n, dt) for n, dt in FULL if full_name(n, dt) in results]
@@ -485,7 +485,7 @@ def full_lines(results):
         head.append("n %d → %d at Δt %g" % (grid[0][0], grid[1][0], DT))
     head.append("mean η change")
     lines = ["## With the full flux correction (silomesh's hopper default "
-             "since session 19), harmonic cap, 8 outer iterations", "",
+             "since 2026-12-20), harmonic cap, 8 outer iterations", "",
              "| θ | " + " | ".join(head) + " |",
              "|---" * (len(head) + 1) + "|"]
 
@@ -511,11 +511,11 @@ def full_lines(results):
                     "step's last outer iteration (at 30° it stays at "
                     "0.04–0.06 with this correction at any step; at 45° "
                     "the loop converges and the flow rate still follows "
-                    "the step; docs/numerics.md \"Session 19\").", ""]
+                    "the step; docs/numerics.md \"2026-12-20\").", ""]
 
 
 #: a loop whose mean last-iteration eta change is above this has not
-#: converged (session 21, 30 degrees at n = 16: 1.7e-3 and below agree
+#: converged (2026-12-21, 30 degrees at n = 16: 1.7e-3 and below agree
 #: within 0.8 %, 6.3e-3 is 4.7 % off)
 LOOP_TOLERANCE = 5e-3
 
@@ -528,7 +528,7 @@ def pair_limit(coarse, fine):
 
 
 def relaxed_lines(results):
-    """Session 22's table: Q_hat of each angle and relaxation factor at
+    """the 2026-12-21 table: Q_hat of each angle and relaxation factor at
     each n of the relaxed levels, the change per refinement, the limit
     extrapolated from the two finest levels, the mean eta change and the
     flat cylinder."""
@@ -555,7 +555,7 @@ def relaxed_lines(results):
     if pair:
         head.append("Q₀ from n = %d, %d (order 2 … 1)" % tuple(grid[-2:]))
     head.append("mean η change")
-    lines = ["## The relaxed loop (session 22): the viscosity relaxed by W "
+    lines = ["## The relaxed loop (2026-12-21): the viscosity relaxed by W "
              "between the outer iterations, harmonic cap, the full flux "
              "correction, Δt %g" % DT, "",
              "| θ | W | outer iterations | " + " | ".join(head) + " |",
@@ -583,7 +583,7 @@ def relaxed_lines(results):
                     "range over the levels of the largest relative change "
                     "of η in a step's last outer iteration, over the last "
                     "300 steps; ‡: above %g, the loop has not converged "
-                    "(docs/numerics.md \"Session 21\"), and the value is "
+                    "(docs/numerics.md \"2026-12-21\"), and the value is "
                     "the loop's.  Q₀: Richardson's limit from the two "
                     "finest levels with order 2 and order 1, an estimate "
                     "of the grid's error, not a bound (where the n = 16 "
@@ -606,11 +606,11 @@ def table(args=None):
              "whole hopper, docs/units.md); the accurate preset's scheme "
              "(courant) with n cells across the orifice. "
              "`benchmarks/hopper_convergence.py run` makes every number; "
-             "docs/numerics.md \"Session 17\" reads them.", "",
+             "docs/numerics.md \"2026-12-20\" reads them.", "",
              "**Only the first table's loops converge, where it does not "
              "mark them ‡.** It relaxes the viscosity between the outer "
              "iterations, as the conicalHopper tutorial has since session "
-             "21 (docs/numerics.md \"Session 21\" and \"Session 22\"). "
+             "21 (docs/numerics.md \"2026-12-21\"). "
              "Every later table ran 8 outer iterations (or the count "
              "given) without that relaxation, and where its mean η change "
              "is above 0.01 that loop circled instead of converging.", "",
@@ -620,25 +620,25 @@ def table(args=None):
              "none`), whose face flux smooths the pressure by 1/A ≈ Δt/ρ: "
              "halving the largest time step (0.025, the presets') moves "
              "them by tens of per cent, more than the grid series' steps "
-             "(\"The time step\" below; docs/numerics.md \"Session 18\"). "
+             "(\"The time step\" below; docs/numerics.md \"2026-12-20\"). "
              "With the full correction (`full`, the second table; silomesh "
-             "writes it for every hopper since session 19) the 30° "
+             "writes it for every hopper since 2026-12-20) the 30° "
              "hopper moves by 1–7 % per halving at n = 16, but by −24 % "
              "at n = 32, the 45° one by 13–17 % and the 15° one by "
              "+20 % over a factor 4: these are not converged either "
              "(docs/numerics.md "
-             "\"Session 19\"). At n = 16 the face flux's pressure "
+             "\"2026-12-20\"). At n = 16 the face flux's pressure "
              "smoothing chooses the 45° state (Q̂ 25.1 … 135.9 among four "
              "forms of it at Δt 0.025, every loop converged), and at "
              "n = 32 the 30° one gives 144.1, 110.2, 125.5 and 81.9 at "
              "Δt 0.025, 0.0125, 0.00625 and 0.003125 (docs/numerics.md "
-             "\"Session 20\").", ""]
+             "\"2026-12-20\").", ""]
     lines += relaxed_lines(results)
     lines += full_lines(results)
     for cap in CAPS:
         lines += grid_lines(results, cap)
     lines += ["† not steady: the window's halves differ by more than 2 %.",
-              "", "## The outer loop (no flux correction: session 17)", "",
+              "", "## The outer loop (no flux correction: 2026-12-20)", "",
               "| θ | cap | n | outer iterations | Q̂ | against 8 at the "
               "same n and cap | mean last U residual | mean η change | "
               "wall s |", "|---|---|---|---|---|---|---|---|---|"]

@@ -3,8 +3,8 @@
 #------------------------------------------------------------------------------
 # The conical hopper tutorial at a given largest time step, with one
 # element of its numerics changed, for the tables of docs/numerics.md
-# "Session 18" (the hopper's flow rate depends on the time step) and
-# "Session 19" (the term that carried the step).
+# "2026-12-20" (the hopper's flow rate depends on the time step) and
+# "2026-12-20" (the term that carried the step).
 #
 #   benchmarks/hopper_time_step.sh NAME DT [VARIANT ...]
 #   e.g. benchmarks/hopper_time_step.sh base_dt0.0125 0.0125
@@ -14,7 +14,7 @@
 # The tutorial (30 degrees, 16 cells across the orifice, harmonic cap)
 # with siloDict maxDeltaT DT (0 < DT <= 0.025) and sessions 18 to 20's
 # outer loop: 8 iterations, the viscosity not relaxed (the tutorial's own
-# loop since session 21: relaxEta0.3 outer32).
+# loop since 2026-12-21: relaxEta0.3 outer32).
 # VARIANTs:
 #   norelax      fvSolution without relaxationFactors (no UEqn.relax)
 #   uncorrected  laplacian and snGrad without the non-orthogonal correction

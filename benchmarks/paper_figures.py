@@ -60,7 +60,7 @@ KINEMATIC_RESULTS = os.path.join(ROOT, "benchmarks", "results",
                                  "kinematic.json")
 #: the silos the kinematic model is fitted to: (silo, sweep folder, case,
 #: time); the two-orifice one over its steady window (docs/numerics.md
-#: "Session 16")
+#: "2026-12-20")
 KINEMATIC_CASES = [("one orifice", "beverloo", "orificeWidth_9.375", "16"),
                    ("two orifices", "dip_medium_t40", "separation_18.75",
                     "36")]
@@ -83,7 +83,7 @@ FIT_WMIN = 7.0
 
 # with wall friction the widely spaced orifices start up slowly (at fast,
 # L = 42.19 d rises until t ~ 34, then holds to t = 64; docs/numerics.md
-# "Session 16"): these sweeps run to t = 40 and are fitted over t >= 32
+# "2026-12-20"): these sweeps run to t = 40 and are fitted over t >= 32
 WALL_WINDOW = " --end-time 40 --skip 32"
 
 # figure: (kind, title, [(label, [sweep folders], command)])
@@ -101,13 +101,13 @@ FIGURES = {
         ("F = 1/30 (paper 0.5)", ["dip_medium_F0.0333"],
          SWEEP + " dip --wall-friction 0.0333333333333" + WALL_WINDOW),
         # from rest it creeps at accurate (L = 0: 4.73; docs/numerics.md
-        # "Session 16"): a flowing start, as for high friction; filled to
+        # "2026-12-20"): a flowing start, as for high friction; filled to
         # 140 d it drains through a crater that doubles Q-hat between
         # t = 30 and 40, filled to 70 d it is steady from t ~ 10
-        # (docs/numerics.md "Session 23"); its ends still rise over
+        # (docs/numerics.md "2026-12-21"); its ends still rise over
         # t = 10 ... 16: fitted over t = 18 ... 26, where all but L = 0
         # are steady (L = 0 peaks and falls as the fill drains;
-        # docs/numerics.md "Session 24")
+        # docs/numerics.md "2026-12-21")
         ("F = 1/15 (paper 1), flowing start, fill 70 d",
          ["dip_medium_F0.0667_fill70_flowing6"],
          SWEEP + " dip --wall-friction 0.0666666666667 --fill-height 70"
@@ -131,11 +131,11 @@ FIGURES = {
         ("mu(I)", ["beverloo"], SWEEP + " beverloo"),
         # with friction the single orifice filled to the tutorial's 140 d
         # still rises at t = 80, filled to 70 d it is steady from t ~ 12
-        # (docs/numerics.md "Session 16"): filled to 70 d, from a flowing
+        # (docs/numerics.md "2026-12-20"): filled to 70 d, from a flowing
         # start as the nonlocal curves (fitted over t = 10 ... 16), and
         # compared with the curves without friction filled to 70 d, fitted
         # over the same window (the fill changes Q-hat by a few per cent,
-        # "Session 26")
+        # "2026-12-21")
         ("mu(I), fill 70 d", ["beverloo_fill70"],
          SWEEP + " beverloo --fill-height 70 --skip 10"),
         ("nonlocal A = 0.5, fill 70 d", ["beverloo_A0.5_fill70_flowing6"],
@@ -720,15 +720,15 @@ WALL_FRICTION_NOTE = (
     "up slowly (at fast, L = 42.19 d rises until t ≈ 34 at fill 140 d; "
     "at fill 100 d it is steady from t ≈ 12 at the same Q̂), and without "
     "it the merged orifice drifts +2 % after t = 16 (docs/numerics.md "
-    "\"Session 16\"). F = 1/15 is filled to 70 d (filled to 140 d it "
+    "\"2026-12-20\"). F = 1/15 is filled to 70 d (filled to 140 d it "
     "drains through a crater, and Q̂ doubles between t = 30 and 40, "
-    "\"Session 23\") and fitted over t = 18 … 26, where every L but 0 "
+    "\"2026-12-21\") and fitted over t = 18 … 26, where every L but 0 "
     "is steady; the merged orifice peaks and falls as the 70 d fill "
-    "drains (105.2 over t = 18 … 22, 91.8 over 22 … 26, \"Session 24\"), "
+    "drains (105.2 over t = 18 … 22, 91.8 over 22 … 26, \"2026-12-21\"), "
     "so F = 1/15's large-L ratio is not final. Friction raises Q̂, "
     "though, where the paper's "
     "lowers it: the walls carry part of the weight, and the pressure "
-    "above the orifices falls (\"Session 15\"). The standard preset's "
+    "above the orifices falls (\"2026-12-20\"). The standard preset's "
     "−28 % is its PISO steps, under which the sink makes the slow cells "
     "jitter: at N = 96 the same mesh gives −22.9 % with PISO and −4.9 % "
     "with 4 outer iterations.")
@@ -827,7 +827,7 @@ DILATANCY_SIGN_NOTE = (
     "with its density cannot be reproduced from its text.")
 
 #: what the accurate dilatancy curves measured (docs/numerics.md
-#: "Session 25"), before the sign
+#: "2026-12-21"), before the sign
 DILATANCY_NOTE = (
     "Dilatancy lowers the packing at the outlets by about 10 % at every "
     "separation (α = 0.89–0.91 of φ_max at φ_g = 0.2 over t = 10 … 16), "
@@ -952,7 +952,7 @@ def claim_nonlocal(preset, pair):
         "this model. The dip's trend with A turns with the grid: deeper as "
         "A grows at standard (0.955, 0.891, 0.748 for A = 0, 0.5, 1), "
         "shallower here, where the 42.19 d points still fall at t = 16 "
-        "(docs/numerics.md \"Session 16\").")
+        "(docs/numerics.md \"2026-12-20\").")
 
 
 #: the single-orifice curves of Fig. beverloo_additions: (name, sweep
@@ -1074,14 +1074,14 @@ BEVERLOO_EXTENSIONS_NOTE = (
     "The wall-friction curves are filled to 70 d, from a flowing start "
     "(filled to 140 d the single orifice with friction still speeds up at "
     "t = 80; filled to 70 or 100 d it gives the same Q̂ from t ≈ 12, "
-    "docs/numerics.md \"Session 16\") and compared with the curves "
+    "docs/numerics.md \"2026-12-20\") and compared with the curves "
     "without friction filled to 70 d, fitted over the same t = 10 … 16; "
     "the others are filled to the tutorial's 140 d. Without friction the "
     "fill of 70 d runs 1.2–8.1 % faster than 140 d, the narrow orifices "
     "the most: mostly the η_max = 1800 cap, under which more of a deeper "
-    "bulk is capped (at 5400: 1.3 %, fast, W = 4.69 d; \"Session 26\"). "
+    "bulk is capped (at 5400: 1.3 %, fast, W = 4.69 d; \"2026-12-21\"). "
     "Friction raises Q̂ at every width, as on the two-orifice silo: the "
-    "front and back walls carry part of the weight (\"Session 15\"). "
+    "front and back walls carry part of the weight (\"2026-12-20\"). "
     "Nonlocal fluidity's reduction, −13 % at the standard preset, shrinks "
     "with the grid, as on the two-orifice silo.")
 
@@ -1130,7 +1130,7 @@ CLAIMS = [
      "The standard preset's −28 % is its PISO steps, under which the sink "
      "makes the slow cells jitter: at N = 96 the same mesh gives −22.9 % "
      "with PISO and −4.9 % with 4 outer iterations; with converged steps "
-     "F = 1/30 raises Q̂ by about 8 % (docs/numerics.md \"Session 15\")."),
+     "F = 1/30 raises Q̂ by about 8 % (docs/numerics.md \"2026-12-20\")."),
     ("Dilatancy φ_g = 0.2 lowers Q̂ by about 20 %; the dip stays at every "
      "φ_g, and Q̂(L)/Q̂(0) dips deeper as φ_g grows", "−20 %; a dip at "
      "φ_g = 0.1, 0.2, 0.4; deeper normalised dip", claim_dilatancy,

@@ -1,7 +1,7 @@
 #!/bin/bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 #------------------------------------------------------------------------------
-# mpirun -np 2 speed-up of a silo (issue G): the same case to t = END
+# mpirun -np 2 speed-up of a silo: the same case to t = END
 # serially and on 2 ranks (decomposePar simple 2 x 1), wall times of the
 # solver runs.  Run it on an otherwise idle machine.
 #

@@ -119,7 +119,7 @@ CASES = {
     # uniform mesh or the viscous-number limit: the narrow opening as the
     # standard map's (2.34 d, 16 cells of 0.15 d), and 4 times the
     # courant scheme's dt cap (the free-surface limit, docs/numerics.md
-    # "Session 10"); the 80 % opening needs orifice cells larger than the
+    # "2026-12-15"); the 80 % opening needs orifice cells larger than the
     # bulk cells, which silomesh refuses
     "W_2.34d": ("orifice width (single)", "singleOrifice", 8,
                 WIDTH(2.34375)),

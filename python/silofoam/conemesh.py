@@ -5,7 +5,7 @@ silomesh's ``hopperMesh structured`` (the default for hoppers) writes
 ``system/hopper.msh`` from ``cone_grid``; gmshToFoam reads it and
 extrudeMesh rotates its front into the wedge, as for the gmsh route.
 
-The grid (docs/numerics.md "The conical hopper", session 14):
+The grid (docs/numerics.md "The conical hopper", 2026-12-20):
 
 * n cells across the orifice radius R_o, the orifice edge on a face;
 * in the cone, point rows on circular arcs about the cone's apex

@@ -20,7 +20,7 @@ import os
 from . import silomesh
 from .foamdict import FoamDictError, read
 
-#: Grid limits (docs/accuracy.md, revised 2026-12-15 in session 8): the
+#: Grid limits (docs/accuracy.md, revised 2026-12-15 on 2026-12-15): the
 #: converged-scheme family (graded meshes, harmonic face viscosity),
 #: Q_hat extrapolated to dt -> 0 at 16, 24 and 32 orifice cells, then
 #: Richardson over those three levels.  Two orifices: 59.98, ~60.7, ~61.1,
@@ -39,7 +39,7 @@ def _row(q, q0, dq0):
 #: (orifices, preset): (Q_hat of the preset, relative error, grid limit Q0,
 #: its uncertainty)
 MEASURED = {
-    # the courant scheme (session 12): graded 16, 32 and 48 orifice
+    # the courant scheme (2026-12-19): graded 16, 32 and 48 orifice
     # cells, dt by maxCo 0.5 up to 0.025, t = 0 ... 16 from rest, fit
     # t >= 8; accurate is 40 cells with 8 outer iterations
     # (benchmarks/accuracy_per_second.py, docs/accuracy-per-second.md)

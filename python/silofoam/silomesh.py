@@ -161,7 +161,7 @@ GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
 #: step instead of 4), all graded with the courant scheme, are the ones to
 #: use; their measured errors and wall times are in
 #: discretisation.MEASURED and tutorials/silo/README.md.  courant48 (the
-#: accurate of session 10: 48 cells, 4 outer iterations), converged8 and
+#: accurate of 2026-12-15: 48 cells, 4 outer iterations), converged8 and
 #: converged16 (the fast and accurate presets of sessions 7 to 9: the
 #: converged scheme at a fixed dt) and the viscous-limit presets stay
 #: selectable for comparison; the axisymmetric tutorials and their
@@ -183,21 +183,21 @@ GRADED_PRESET = dict(bulkCellSize=3.125, refinementMargin=9.375,
 #:   between grain cells and dt = maxDeltaT (maxViscousNo off);
 #: - courant: converged with the exact (zero) transpose traction on the
 #:   walls (transposeAtWalls zero), which removes the instability above a
-#:   viscous number of 50 (docs/numerics.md "Session 9"), without the
+#:   viscous number of 50 (docs/numerics.md "2026-12-15"), without the
 #:   time-derivative flux correction (ddtFluxCorrection none), whose
 #:   weight made the steady flow rate depend on dt by 3 %, and dt set by
 #:   maxCo 0.5 up to maxDeltaT 0.025, above which the free surface in the
 #:   bulk cells develops column-wise wiggles that lose grains through the
-#:   top (docs/numerics.md "Session 10").  On a uniform mesh
+#:   top (docs/numerics.md "2026-12-15").  On a uniform mesh
 #:   (cellsAcross) maxCo is 0.25: at 0.5 the 192-cell silo stops with
 #:   grains in a top corner; on the graded presets 0.25 binds in the
-#:   orifice cells and moves Q-hat by up to -1.4 % ("Session 12").
+#:   orifice cells and moves Q-hat by up to -1.4 % ("2026-12-19").
 #:   Its both-sides diffusion acts only between two bulk cells
 #:   (transposeStabilisationFaces bulk: on the free surface it drove an
-#:   air updraft, "Session 11"), and the momentum predictor of an
+#:   air updraft, "2026-12-18"), and the momentum predictor of an
 #:   intermediate outer iteration is solved to relTol 0.01, the last one
 #:   to 1e-6 (a quarter less wall time; relTol 0.1 cost the one-orifice
-#:   fast preset 1.5 % of Q-hat, "Session 12").
+#:   fast preset 1.5 % of Q-hat, "2026-12-19").
 #: Each is written to system/presetSolution (fvSolution PIMPLE),
 #: system/presetNumerics (granularProperties) and system/presetSolvers
 #: (fvSolution solvers; empty where the case's own solvers hold).
@@ -1295,7 +1295,7 @@ def solver_settings(scheme):
 #:   smoothing of the face flux scales with dt and the 30-degree hopper's
 #:   flow rate (16 cells across the orifice) moved by -40 % per halving
 #:   of the step; with it, by +1 ... +2 % (at 45 degrees, or 32 cells, it
-#:   still follows the step: docs/numerics.md "Session 19").
+#:   still follows the step: docs/numerics.md "2026-12-20").
 HOPPER_NUMERICS = [("transposeAtWalls", "zero"), ("ddtFluxCorrection", "full")]
 
 
@@ -1351,7 +1351,7 @@ def run_mesh_commands(case, geo):
     return 0
 
 
-#: the conical hopper's outer loop (docs/numerics.md "Session 21"): the
+#: the conical hopper's outer loop (docs/numerics.md "2026-12-21"): the
 #: lagged viscosity's fixed-point iteration circles unless the viscosity
 #: is relaxed (fvSolution relaxationFactors/fields nu1) by at most
 #: HOPPER_ETA_RELAXATION, and converges in HOPPER_OUTER_ITERATIONS
@@ -1368,7 +1368,7 @@ def hopper_eta_relaxation(angle):
     """The weakest viscosity relaxation (the largest nu1 factor) under
     which a conical hopper of this half-angle's loop converged at 16
     cells across the orifice (at 15 degrees it did not with 32 or 48:
-    docs/numerics.md "Session 22")."""
+    docs/numerics.md "2026-12-21")."""
     return HOPPER_ETA_RELAXATION_STEEP if angle < HOPPER_STEEP_ANGLE \
         else HOPPER_ETA_RELAXATION
 
@@ -1386,7 +1386,7 @@ def viscosity_relaxation(fv_solution):
 
 
 #: below this many cells across the orifice the face flux's pressure
-#: smoothing chooses a conical hopper's state (docs/numerics.md "Session 20")
+#: smoothing chooses a conical hopper's state (docs/numerics.md "2026-12-20")
 HOPPER_SMOOTHING_CELLS = 32
 
 
@@ -1411,7 +1411,7 @@ def hopper_warnings(case, geo):
                      "degrees, 16 cells across the orifice: Q_hat 100.4, "
                      "146.0 and 94.3 with 4, 8 and 16); set 'etaMaxCap "
                      "harmonic;' in the grains' coefficients "
-                     "(docs/numerics.md \"Session 17\", \"Session 19\")")
+                     "(docs/numerics.md \"2026-12-20\", \"2026-12-20\")")
     eta = None
     try:
         eta = viscosity_relaxation(os.path.join(case, "system",
@@ -1429,7 +1429,7 @@ def hopper_warnings(case, geo):
                      "and 32; below %g degrees 0.3 still circles: 15 "
                      "degrees 210.5 with 0.3, 255.0 with 0.2); set "
                      "'fields { nu1 %g; }' in fvSolution's "
-                     "relaxationFactors (docs/numerics.md \"Session 21\")"
+                     "relaxationFactors (docs/numerics.md \"2026-12-21\")"
                      % (eta, geo.hopper["angle"], HOPPER_STEEP_ANGLE,
                         needed))
     outer = dict(solution_entries(geo.controls)).get("nOuterCorrectors", 1)
@@ -1448,7 +1448,7 @@ def hopper_warnings(case, geo):
                      "Q_hat 135.9 with the full flux correction, 101.1 "
                      "without it, 25.1 with U's relaxation factor 0.5); from "
                      "%d cells the corrections differ by a few per cent "
-                     "(docs/numerics.md \"Session 20\")"
+                     "(docs/numerics.md \"2026-12-20\")"
                      % (cells, HOPPER_SMOOTHING_CELLS))
     lines.append("conical hopper flow rates are not converged: with the "
                  "viscosity relaxed (0.3; 0.2 below 30 degrees) between 32 "
@@ -1460,7 +1460,7 @@ def hopper_warnings(case, geo):
                  "with 16 cells the 45- and 60-degree ones sit on other "
                  "branches (136.1, 21.4), and a 15-degree hopper's loop "
                  "converges with 16 cells only; compare cases at one mesh "
-                 "and one time step only (docs/numerics.md \"Session 22\", "
+                 "and one time step only (docs/numerics.md \"2026-12-21\", "
                  "docs/hopper-table.md)")
     return lines
 

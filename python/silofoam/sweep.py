@@ -26,12 +26,12 @@ refuses, before writing it, a finished case fitted over another window).
 time-derivative correction instead of the scheme's (siloDict
 ddtFluxCorrection; folder suffix _ddt<X>); silomesh gives a conical
 hopper full, without which the 30-degree hopper's flow rate followed the
-time step by -40 % per halving (docs/numerics.md "Session 19").
+time step by -40 % per halving (docs/numerics.md "2026-12-20").
 --fill-height H: the grains filled to H instead of the tutorial's
 (siloDict fillHeight H; folder suffix _fill<H>); with strong wall
 friction the tutorial's 140 d drains through a head-dependent transient
 that lasts beyond t = 40, where 70 d is steady from t ~ 10
-(docs/numerics.md "Session 23").
+(docs/numerics.md "2026-12-21").
 --eta-max E: muICoeffs etaMax E (folder suffix _etaMax<E>).
 --eta-max-cap min|harmonic: how muI caps eta at etaMax (muICoeffs
 etaMaxCap; folder suffix _cap<cap>); the conical hopper needs harmonic
@@ -40,7 +40,7 @@ for a flow rate that does not depend on the outer iterations' count.
 --eta-relaxation W: the grain viscosity relaxed between outer iterations
 by W (fvSolution relaxationFactors/fields nu1 W; W = 1: not relaxed;
 folder suffix _etaRelax<W>); the conical hopper tutorial's is 0.3
-(docs/numerics.md "Session 21").
+(docs/numerics.md "2026-12-21").
 
 --coulomb-wall MU: the walls patch a coulombWall (Coulomb friction
 mu_w = MU) instead of noSlip, and fvSolution without the equations'
@@ -242,7 +242,7 @@ def make_case(case, tutorial, key, value, args):
               % (case, value, eta, viscosity_relaxation(fv)))
     if args.coulomb_wall is not None or eta is not None:
         # relax(1) would tie the sliding wall cells to the previous outer
-        # iterate (docs/numerics.md "Session 14"): no equation relaxation
+        # iterate (docs/numerics.md "2026-12-20"): no equation relaxation
         set_relaxation(fv, viscosity_relaxation(fv) if eta is None else eta,
                        equations=args.coulomb_wall is None)
     if args.flowing_start is not None:

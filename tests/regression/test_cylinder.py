@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The cylindrical silo (issue M) at the converged8 preset (the fast preset
-until session 9), on its wedge.
+"""The cylindrical silo at the converged8 preset (the fast preset
+until 2026-12-15), on its wedge.
 
 The cylinder tutorial (D_s = 150 d, fill 280 d, a circular orifice
 D = 9.375 d, 5-degree wedge, graded n = 8, the converged scheme), run to

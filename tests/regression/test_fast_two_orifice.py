@@ -9,8 +9,8 @@ correction, dt by maxCo 0.5 up to 0.025, U solved to relTol 0.01 in the
 intermediate outer iterations), run to t = 5 from rest and written each
 time unit.  Checks:
 - Q_hat over t in [1, 5] within 0.5 % of the reference 45.26, measured
-  with this solver and these settings on 2026-12-19 in session 12
-  (45.25 with session 10's scheme; a start-up window: a regression
+  with this solver and these settings on 2026-12-19 on 2026-12-19
+  (45.25 with the 2026-12-15 scheme; a start-up window: a regression
   value, not the preset's flow rate, docs/accuracy.md);
 - the grain mass balance closes to 1e-6;
 - every step logs 4 outer iterations and the progress line reports each
@@ -76,7 +76,7 @@ def test_orifice_profile(fast_silo):
     case, _ = fast_silo
     res = orifice.analyse(case, skip=3.0)
     left, right = (res["orifices"][k] for k in ("outletLeft", "outletRight"))
-    # mirror symmetry, to what the iterative solves leave (session 12,
+    # mirror symmetry, to what the iterative solves leave (2026-12-19,
     # U to relTol 0.01 in the intermediate outer iterations: v0 4e-6
     # apart; the exponent nu, the weakly determined parameter, 2.5e-4
     # apart, 0.02 of its fit's standard error; relTol 0.1 gave 3e-5 and

@@ -360,7 +360,7 @@ def test_missing_granular_properties(prior_run, case_dir):
 
 
 
-# --- Start-up checks (issue O): time controls, solution controls and
+# --- Start-up checks: time controls, solution controls and
 # initial fields are refused before the first step (startupChecks.H).
 # (label, controlDict entries, texts); each value is set in the prior
 # run's controlDict, which restarts from t = 0.2.

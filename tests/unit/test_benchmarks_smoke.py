@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Every benchmark still runs (issue P): each script in benchmarks/ has a
+"""Every benchmark still runs: each script in benchmarks/ has a
 --smoke mode (the smallest mesh, a few steps, its own folder under
 benchmarks/_work, nothing in docs/ or benchmarks/results/) and must
 finish it with exit 0 and its usual result line.  A script added without

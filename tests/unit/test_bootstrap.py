@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The set-up is complete before the first compile (issue K).
+"""The set-up is complete before the first compile.
 
 etc/checkSourceTree must flag a source tree whose lnInclude folders are
 half made (what a racing or interrupted wmakeLnIncludeAll leaves) and

@@ -93,7 +93,7 @@ def test_missing_logs_fail_cleanly(case_dir, capsys):
     assert "postProcessing/grainVolume" in capsys.readouterr().err
 
 
-# --- The discretisation error beside the statistical one (issue J item 5)
+# --- The discretisation error beside the statistical one (orifice-resolving meshes item 5)
 
 def tutorial_copy(tmp_path, name="twoOrifice"):
     import shutil

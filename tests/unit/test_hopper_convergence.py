@@ -146,7 +146,7 @@ def test_time_step_levels_and_table(tmp_path, monkeypatch):
 
 def test_flux_correction_levels_and_table(tmp_path, monkeypatch):
     """Sessions 17 and 18's levels pass ddtFluxCorrection none (how they
-    were measured), session 19's pass full; the full table gives each
+    were measured), the 2026-12-20 pass full; the full table gives each
     angle at its (n, dt) levels with the change with the step and the
     cells."""
     argv = hc.sweep_argv("harmonic_n16_dt0.00625")
@@ -171,7 +171,7 @@ def test_flux_correction_levels_and_table(tmp_path, monkeypatch):
 
 
 def test_relaxed_levels_and_table(tmp_path, monkeypatch):
-    """Session 22's levels relax the viscosity between 32 outer
+    """the 2026-12-21 levels relax the viscosity between 32 outer
     iterations (15° by 0.2; 30° also with 64); the relaxed flat cylinder
     writes the same loop; the table gives each angle, factor and count
     per n, the change per refinement and the limit from the two finest

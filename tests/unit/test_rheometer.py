@@ -114,7 +114,7 @@ def test_cap_is_continuous():
 
 def test_harmonic_cap_matches_formula(case_dir):
     """etaMaxCap harmonic: 1/eta = gammaDot/(mu p) + 1/etaMax, smooth in
-    gammaDot (docs/numerics.md "Session 17"); at the yield rate
+    gammaDot (docs/numerics.md "2026-12-20"); at the yield rate
     mu p/etaMax it is half the cap, where min gives the cap itself."""
     make_rheometer_case(case_dir, coeffs=dict(MEDIUM, etaMaxCap="harmonic"))
     _, out = run("granularRheometer", case_dir, log="log.rheometer")

@@ -273,7 +273,7 @@ def test_orifice_cells_override_keeps_the_preset_scheme(case_dir):
 def test_outer_iteration_override(case_dir, lines, n_outer, name):
     """'nOuterCorrectors N' beside a preset or an explicit courant mesh:
     the same scheme, mesh and steps with N outer iterations (the hopper's
-    count study, docs/numerics.md "Session 17")."""
+    count study, docs/numerics.md "2026-12-20")."""
     import os
     from silofoam import foamdict, silomesh
     tutorial_with(case_dir, "twoOrifice", lines)
@@ -291,7 +291,7 @@ def test_outer_iteration_override(case_dir, lines, n_outer, name):
 def test_time_step_override(case_dir):
     """'maxDeltaT DT' beside a preset (with its other override): the
     preset's mesh, scheme and outer iterations, a smaller largest step
-    (the hopper's time-step study, docs/numerics.md "Session 18")."""
+    (the hopper's time-step study, docs/numerics.md "2026-12-20")."""
     import os
     from silofoam import foamdict, silomesh
     tutorial_with(case_dir, "twoOrifice", "preset accurate;\n"
@@ -336,7 +336,7 @@ def test_scheme_files(case_dir, lines, scheme, n_outer):
         if scheme == "courant":         # maxCo sets dt; 0.025 is a cap
             assert ctrl["maxDeltaT"] == 0.025
             # 0.25 on a uniform mesh (the 192-cell silo needs it), 0.5 on
-            # the graded presets (docs/numerics.md "Session 12")
+            # the graded presets (docs/numerics.md "2026-12-19")
             assert ctrl["maxCo"] == ctrl["maxAlphaCo"] == (
                 0.25 if "cellsAcross" in lines else 0.5)
             solvers = solution["solvers"]
@@ -426,7 +426,7 @@ def test_hopper_warnings(case_dir, cap, outer, eta, cells, angle, warned):
 def test_hopper_numerics(case_dir, lines, expected):
     """A conical hopper's presetNumerics: the courant scheme's entries
     with the exact wall traction and the full flux correction in place of
-    the scheme's none (docs/numerics.md "Session 19"), or siloDict's
+    the scheme's none (docs/numerics.md "2026-12-20"), or siloDict's
     ddtFluxCorrection where it gives one; each entry once."""
     import os
     import re

@@ -31,7 +31,7 @@
    of the start-up within 1 % of its reference), with cellGradient the
    guard stops it at the cone wall; on the structured mesh the accurate
    preset passes the start where the gmsh mesh's axis cells stopped it
-   in its first steps (session 13), with Q_hat of the start-up within
+   in its first steps (2026-12-19), with Q_hat of the start-up within
    1 % of its reference.
 """
 
@@ -433,7 +433,7 @@ def test_conical_hopper_wall_traction(case_dir, traction):
 #: from rest (the start-up; measured here 2026-12-20 with this solver and
 #: the full flux correction; 54.588 and 76.815 without it).
 #: On the gmsh mesh the same runs were stopped by the guard in steps 1-2
-#: (session 13, docs/numerics.md "The conical hopper").
+#: (2026-12-19, docs/numerics.md "The conical hopper").
 STRUCTURED_START_Q = {30: 54.709, 60: 76.532}
 
 

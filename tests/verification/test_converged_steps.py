@@ -13,7 +13,7 @@ outerIterationMonitor.H, docs/numerics.md "Converged steps").
   viscous number of 130, where the converged scheme's cell-gradient wall
   traction makes the guard stop it.
 - On the coarse uniform silo the courant scheme's flow rate is within 1 %
-  of the viscous-limit scheme's dt -> 0 value (issue I's target).
+  of the viscous-limit scheme's dt -> 0 value (the converged steps target).
 """
 
 import os
@@ -133,15 +133,15 @@ def test_courant_scheme_beyond_the_viscous_limit(traction):
     assert m and float(m.group(1)) < 1.5
 
 
-#: Issue I's check that the steps are converged: the viscous-limit scheme
+#: Converged steps's check that the steps are converged: the viscous-limit scheme
 #: (PISO, linear face viscosity) on the coarse uniform silo (N = 96),
 #: t = 0 ... 16 from rest, Q_hat over t >= 8, at maxViscousNo 10, 5 and
 #: 2.5 gives 43.628, 43.910 and 44.003 (benchmarks/converged_steps.py,
-#: session 11): observed order 1.6 in dt, Richardson limit 44.05.  Both
+#: 2026-12-18): observed order 1.6 in dt, Richardson limit 44.05.  Both
 #: schemes discretise the same time-continuous problem in space, so the
 #: courant scheme at its own dt must land on that limit.
 COARSE_DT_LIMIT = 44.05
-COARSE_TOLERANCE = 0.01                 # issue I's target
+COARSE_TOLERANCE = 0.01                 # the converged steps target
 
 
 def test_courant_scheme_reaches_the_dt_limit_on_the_coarse_silo():
@@ -151,7 +151,7 @@ def test_courant_scheme_reaches_the_dt_limit_on_the_coarse_silo():
     (viscous number 1800 dt/dx^2 = 18, against 10 for the coarse preset)
     give Q_hat within 1 % of the viscous-limit scheme's dt -> 0 value
     (measured 44.013, -0.08 %, in 67 s with another run beside, session
-    12; 43.997 with session 11's scheme); mass balance 1e-6."""
+    12; 43.997 with the 2026-12-18 scheme); mass balance 1e-6."""
     from silocase import silo_case
     from silofoam import flowrate
     case = silo_case("test_converged_steps", "coarse_courant", cells=96,
@@ -175,13 +175,13 @@ def test_courant_scheme_reaches_the_dt_limit_on_the_coarse_silo():
 
 def test_bulk_stabilisation_keeps_the_air_calm():
     """transposeStabilisationFaces bulk (part of the courant scheme since
-    session 12): the both-sides diffusion only between grain-bulk cells.
+    2026-12-19): the both-sides diffusion only between grain-bulk cells.
     On the free surface its coefficient |eta_N - eta_P| is about etaMax,
     and with 4 outer iterations at dt 0.025 its lag drives the air: the
     standard silo (N = 128, courant scheme, linear face viscosity)
     measured a largest air velocity component (alpha < 0.01) of
     4.27 sqrt(g d) at t = 4 with all faces, 0.40 at dt 0.005, and 0.47
-    with bulk (docs/numerics.md "Session 11").  Checked: the scheme
+    with bulk (docs/numerics.md "2026-12-18").  Checked: the scheme
     writes bulk, the air stays below 1, and no grains (alpha > 1e-3) are
     in the top 5 d."""
     import numpy as np

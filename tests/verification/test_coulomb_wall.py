@@ -22,7 +22,7 @@ number up to 72).  fvSolution has no relaxationFactors: with the tests'
 tangential velocity of a slipping wall's cells to the previous outer
 iterate with the weight of the wall-normal coefficient, eta_w |S_f|/delta,
 and the rigid layer gets about half its acceleration in 4 outer
-iterations (docs/numerics.md "Session 14: OpenFOAM's relax(1) pins slip
+iterations (docs/numerics.md "2026-12-20: OpenFOAM's relax(1) pins slip
 walls").
 
 Checks:
@@ -66,7 +66,7 @@ def make_case(path, bed):
     make_incline_case(path, TAN, H_GRAIN, H_DOMAIN, NY, END, END / 2, MAX_DT,
                       bed, "harmonic", "courant")
     # no relax(1): it would tie the sliding bed cells to the previous
-    # outer iterate (docs/numerics.md "Session 14")
+    # outer iterate (docs/numerics.md "2026-12-20")
     fv = os.path.join(path, "system", "fvSolution")
     with open(fv) as f:
         text = f.read()

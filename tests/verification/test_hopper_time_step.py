@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The 30-degree conical hopper's flow rate follows the time step without
-the full time-derivative flux correction, and not with it (issue M,
-docs/numerics.md "Session 19"; at 45 degrees the correction only halves
+the full time-derivative flux correction, and not with it (cylinders and conical hoppers,
+docs/numerics.md "2026-12-20"; at 45 degrees the correction only halves
 the dependence, and with 32 cells, where the outer iterations do not
 converge, it changes nothing).
 
@@ -15,7 +15,7 @@ the full correction (silomesh's hopper default) the same steps give
 123.36, 114.92, 116.17, 118.88 and 121.32.
 
 Those loops (8 outer iterations, the viscosity not relaxed) circle at 30
-degrees (docs/numerics.md "Session 21"); this test keeps them, as its
+degrees (docs/numerics.md "2026-12-21"); this test keeps them, as its
 references were measured so, and checks the flux correction only.
 
 This test runs that hopper from rest to t = 4 with the largest step

@@ -130,7 +130,7 @@ def test_sliding_block_stops_linearly(case_dir, scheme):
     assert after.min() >= 0 and after.max() <= 1e-6 * U0
     assert np.abs(uy).max() <= 1e-9
     # one PISO step per deltaT with the sink: the solver warns
-    # (docs/numerics.md "Session 15"); converged steps: it does not
+    # (docs/numerics.md "2026-12-20"); converged steps: it does not
     log = open(os.path.join(case_dir, "log.granularInterFoam")).read()
     warned = "Hele-Shaw wall friction with PIMPLE nOuterCorrectors 1" in log
     assert warned == (scheme == "viscousLimit"), log[-3000:]

@@ -12,7 +12,7 @@ is 0 at every step; without the entries the same steps change it (the
 grains start to flow), and with nu1 0 alone the last iteration does.
 The fast preset's two-orifice tutorial, 4 outer iterations per step,
 t = 0 ... 0.1.  A factor outside [0, 1] is refused, not read as "not
-relaxed".  Why a hopper needs it: docs/numerics.md "Session 21".
+relaxed".  Why a hopper needs it: docs/numerics.md "2026-12-21".
 """
 
 import os

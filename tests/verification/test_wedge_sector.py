@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The axisymmetric wedge against a 3-D quarter cylinder with an O-grid
-axis (issue M, verification item 3).
+axis (cylinders and conical hoppers, verification item 3).
 
 A small cylinder: D_s = 12 d, H = 24 d, fill 21.75 d, a centred orifice
 D = 6 d, medium friction, the converged scheme's controls at dx = 0.75 d

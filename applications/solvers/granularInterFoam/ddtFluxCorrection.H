@@ -29,12 +29,12 @@ Description
         smoothing of 1/a instead of 1/A ~ dt/rho.  Euler only.
         (Replacing flux(x U_old) inside flux(HbyA) by x_f phi_old instead,
         the weight inside the flux, made the hopper follow the step again:
-        docs/numerics.md "Session 19".)
+        docs/numerics.md "2026-12-20".)
 
     none
         No correction: the face flux from HbyA.  Its pressure smoothing is
         rAtU ~ dt/rho wherever inertia dominates the diagonal, so the
-        steady state depends on dt (docs/numerics.md "Session 19").
+        steady state depends on dt (docs/numerics.md "2026-12-20").
 
 \*---------------------------------------------------------------------------*/
 

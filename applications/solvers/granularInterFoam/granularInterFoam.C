@@ -108,14 +108,14 @@ int main(int argc, char *argv[])
 
     // One PISO step per deltaT makes the Hele-Shaw sink's slow cells
     // jitter, and most of its effect on Q is then the splitting
-    // (docs/numerics.md "Session 15")
+    // (docs/numerics.md "2026-12-20")
     if (wallFriction->active() && pimple.nCorrPIMPLE() == 1)
     {
         WarningInFunction
             << "Hele-Shaw wall friction with PIMPLE nOuterCorrectors 1:"
             << " the flow rate then depends on the time scheme (-23 % with"
             << " one PISO step, -5 % with 4 outer iterations, on the same"
-            << " silo; docs/numerics.md \"Session 15\"). Use"
+            << " silo; docs/numerics.md \"2026-12-20\"). Use"
             << " nOuterCorrectors >= 4 (the courant presets) where the"
             << " flow rate matters." << nl << endl;
     }

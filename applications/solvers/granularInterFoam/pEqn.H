@@ -46,7 +46,7 @@ License
     // standard (fvc::ddtCorr) weights it by 1 - |dphi|/|phi| and
     // rho rAtU/dt; full by 1 and rho rAU/dt, which takes deltaT out of
     // the steady face flux's pressure smoothing (docs/numerics.md
-    // "Session 19")
+    // "2026-12-20")
     switch (granularProps.ddtFluxCorrection())
     {
         case granularProperties::fluxCorrection::standard:

@@ -44,7 +44,7 @@ Description
         surface included, where |eta_N - eta_P| is about etaMax although
         the transpose term is off there.  bulk: only on faces of two cells
         where the transpose term acts (no interface cell).  Measured at
-        dt 0.025 (docs/numerics.md "Session 11"): on the 128 x 128 silo,
+        dt 0.025 (docs/numerics.md "2026-12-18"): on the 128 x 128 silo,
         with all the lag of K at the free surface drives the air at up to
         4.3 sqrt(g d) and carries grains to the top; with bulk the air
         stays at 0.47.  On the 192 x 192 silo a second driver remains.
@@ -282,7 +282,7 @@ inline tmp<fvVectorMatrix> transposeStabilisation
     // transposeStabilisationFaces bulk: only where the transpose term acts
     // (faces of two grain-bulk cells); at the free surface K would be
     // about etaMax and its lag drives the air (docs/numerics.md
-    // "Session 11")
+    // "2026-12-18")
     if
     (
         props.transposeStabilisationFaces()

@@ -31,7 +31,7 @@ Description
     kink of min makes the flow rate jump with the outer iterations'
     count (by 58 % between 4 and 8 at 16 orifice cells); with harmonic 8
     and 16 iterations agree within 0.01 % there and 4 % at 40 cells
-    (docs/numerics.md "Session 17").  It lowers the stress below the
+    (docs/numerics.md "2026-12-20").  It lowers the stress below the
     yield rate mu p+/etaMax by up to half, and above it by the factor
     1/(1 + mu p+/(etaMax |gammaDot|)); both caps tend to the same limit
     as etaMax grows.

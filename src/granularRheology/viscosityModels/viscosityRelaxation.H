@@ -39,7 +39,7 @@ Description
     Without the entry nothing is copied or relaxed; a factor outside
     [0, 1] stops the run naming the entry.  Where the lagged
     viscosity's fixed-point iteration circles instead of converging (the
-    conical hopper, docs/numerics.md "Session 21") it damps the cycle.
+    conical hopper, docs/numerics.md "2026-12-21") it damps the cycle.
 
 SourceFiles
     viscosityRelaxation.H (inline)

@@ -35,7 +35,7 @@ Description
 
     fvSolution's relaxationFactors/fields entry nu1 relaxes the viscosity
     between outer iterations (viscosityRelaxation.H; a conical hopper
-    needs it: docs/numerics.md "Session 21").
+    needs it: docs/numerics.md "2026-12-21").
 
 Usage
     In constant/transportProperties:
