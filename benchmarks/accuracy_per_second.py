@@ -97,9 +97,10 @@ CONFIGS["accurate60_outer16"] = (
     {"presetSolution": "nOuterCorrectors 16;\n"})
 #: the uniform family's discretisation on graded meshes: the courant
 #: scheme with the linear face viscosity of the uniform presets (appended
-#: to presetNumerics after silomesh), at orifice resolutions no uniform
+#: to presetSchemes after silomesh), at orifice resolutions no uniform
 #: mesh reaches (orifice-resolving meshes: why the two families' Q0 differ)
-LINEAR = {"presetNumerics": "faceViscosity   linear;\n"}
+LINEAR = {"presetSchemes":
+          "interpolationSchemes { interpolate(muEff) linear; }\n"}
 for _n in (16, 24, 32, 48):
     CONFIGS["linear%d" % _n] = (
         "orificeCells %d;\n" % _n + GRADED + "scheme courant;\n",

@@ -80,8 +80,8 @@ def run_case(name):
     if visc is not None:
         _append(os.path.join(case, "system", "presetControls"),
                 "maxViscousNo    %g;\n" % visc)
-    _append(os.path.join(case, "system", "presetNumerics"),
-            "faceViscosity   linear;\n")
+    _append(os.path.join(case, "system", "presetSchemes"),
+            "interpolationSchemes { interpolate(muEff) linear; }\n")
     controls = dict(re.findall(r"(?m)^(maxCo|maxDeltaT)\s+(\S+);",
                                open(os.path.join(case, "system",
                                                  "presetControls")).read()))

@@ -101,7 +101,7 @@ PARTS = [
     ("pressure solve (p_rgh)", r"GAMGSolver::solve\("),
     ("alpha (MULES)", r"alphaEqn\.H:main"),
     ("mu(I) viscosity", r"muI::correct\(\)"),
-    ("transpose term", r"viscousTransposeTerm\("),
+    ("transpose term", r"etaDifference::divEtaGradUT\("),
     ("solution guard", r"solutionGuard::check\("),
     ("function objects", r"functionObjectList::execute\("),
 ]

@@ -13,10 +13,11 @@
 # SCHEME: viscousLimit or courant (silomesh's scheme on a uniform mesh of N
 # cells across); F: the HeleShaw F (0: wallFriction none).  VARIANTs change
 # one element of the scheme:
-#   linear | harmonic   faceViscosity
-#   ddtstd              ddtFluxCorrection standard
-#   cellgrad            transposeAtWalls cellGradient
-#   stab0               transposeStabilisation 0
+#   linear | harmonic   the face viscosity (fvSchemes interpolate(muEff)
+#                       linear or grainHarmonic)
+#   ddtstd              ddtFluxCorrection standard (fvSolution PIMPLE)
+#   cellgrad            viscousTranspose wallTraction cellGradient
+#   stab0               viscousTranspose stabilisation 0
 #   piso                1 outer iteration, 3 correctors, not consistent
 #   outer4              4 outer iterations, consistent yes
 #   dtX                 maxDeltaT X
@@ -50,10 +51,12 @@ fi
 /usr/bin/python3 -m silofoam.silomesh . > log.silomesh
 for v in "$@"; do
     case $v in
-    linear|harmonic) set_entry faceViscosity "$v" system/presetNumerics ;;
-    ddtstd) set_entry ddtFluxCorrection standard system/presetNumerics ;;
-    cellgrad) set_entry transposeAtWalls cellGradient system/presetNumerics ;;
-    stab0) set_entry transposeStabilisation 0 system/presetNumerics ;;
+    linear) set_entry "interpolate(muEff)" linear system/presetSchemes ;;
+    harmonic) set_entry "interpolate(muEff)" "grainHarmonic alpha.grains 0.99" \
+        system/presetSchemes ;;
+    ddtstd) set_entry ddtFluxCorrection standard system/presetSolution ;;
+    cellgrad) set_entry wallTraction cellGradient system/presetSchemes ;;
+    stab0) set_entry stabilisation 0 system/presetSchemes ;;
     piso)
         set_entry nOuterCorrectors 1 system/presetSolution
         set_entry nCorrectors 3 system/presetSolution

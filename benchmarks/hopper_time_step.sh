@@ -18,7 +18,7 @@
 # VARIANTs:
 #   norelax      fvSolution without relaxationFactors (no UEqn.relax)
 #   uncorrected  laplacian and snGrad without the non-orthogonal correction
-#   notranspose  viscousTranspose none (transposeStabilisation 0)
+#   notranspose  fvSchemes viscousTranspose { type none; }
 #   gmsh         hopperMesh gmsh (unstructured above the lip)
 #   angleA       hopperHalfAngle A instead of 30 (e.g. angle45)
 #   outerN       nOuterCorrectors N (e.g. outer16)
@@ -112,7 +112,7 @@ for v in "$@"; do
     case $v in
     gmsh|angle*|outer*|etaMax*|cap*|cells*|flat) ;;
     ddt*)
-        set_entry ddtFluxCorrection "${v#ddt}" system/presetNumerics ;;
+        set_entry ddtFluxCorrection "${v#ddt}" system/presetSolution ;;
     relaxEta*) relax_viscosity "${v#relaxEta}" ;;
     relaxU*)
         grep -q '^ *"\.\*"  *1;' system/fvSolution \
@@ -136,8 +136,16 @@ EOF
         sed -i "s/^\( *default  *\(Gauss linear \)\?\)corrected;/\1uncorrected;/" \
             system/fvSchemes ;;
     notranspose)
-        set_entry transposeStabilisation 0 system/presetNumerics
-        echo "viscousTranspose none;" >> system/presetNumerics ;;
+        /usr/bin/python3 - <<'EOF'
+import re
+p = "system/presetSchemes"
+s = open(p).read()
+s, n = re.subn(r"(?m)^viscousTranspose\s*\{[^{}]*\}",
+               "viscousTranspose\n{\n    type none;\n}", s)
+assert n == 1, "hopper_time_step.sh: no viscousTranspose in " + p
+open(p, "w").write(s)
+EOF
+        ;;
     *) echo "$script: unknown variant $v" >&2; exit 2 ;;
     esac
 done

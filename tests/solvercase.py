@@ -18,12 +18,34 @@ SCHEMES = {
     "laplacianSchemes": {"default": "Gauss linear corrected"},
     "interpolationSchemes": {"default": "linear"},
     "snGradSchemes": {"default": "corrected"},
+    # the viscous-limit scheme's transpose term (the linear face viscosity
+    # is the interpolationSchemes default)
+    "viscousTranspose": {"type": "etaDifference",
+                         "wallTraction": "cellGradient",
+                         "stabilisation": 0, "stabilisationFaces": "all"},
 }
+
+
+def schemes(face_viscosity=None, transpose=None):
+    """fvSchemes: SCHEMES with interpolate(muEff) face_viscosity (e.g.
+    'grainHarmonic alpha.grains 0.99') and the viscousTranspose entries
+    of transpose replacing SCHEMES' (a dict with 'type': the whole model)."""
+    out = dict(SCHEMES)
+    if face_viscosity:
+        out["interpolationSchemes"] = dict(
+            SCHEMES["interpolationSchemes"],
+            **{"interpolate(muEff)": face_viscosity})
+    if transpose:
+        out["viscousTranspose"] = dict(
+            transpose if "type" in transpose
+            else dict(SCHEMES["viscousTranspose"], **transpose))
+    return out
 
 
 def solution(pimple_extra=None):
     pimple = {"momentumPredictor": "yes", "nOuterCorrectors": 1,
-              "nCorrectors": 3, "nNonOrthogonalCorrectors": 0}
+              "nCorrectors": 3, "nNonOrthogonalCorrectors": 0,
+              "ddtFluxCorrection": "standard"}
     pimple.update(pimple_extra or {})
     return {
         "solvers": {
@@ -61,8 +83,10 @@ def control(endTime, deltaT, writeInterval, maxDeltaT, maxCo=0.5,
     return d
 
 
-def write_common(path, g, coeffs=None, granular=None, pimple_extra=None):
-    write_dict(os.path.join(path, "system", "fvSchemes"), SCHEMES)
+def write_common(path, g, coeffs=None, granular=None, pimple_extra=None,
+                 fv_schemes=None):
+    write_dict(os.path.join(path, "system", "fvSchemes"),
+               fv_schemes or SCHEMES)
     write_dict(os.path.join(path, "system", "fvSolution"),
                solution(pimple_extra))
     write_dict(os.path.join(path, "constant", "g"),

@@ -114,15 +114,27 @@ def _why_not(case):
             return "%s on" % ext
     try:
         solution = read(os.path.join(case, "system", "fvSolution"))
+        schemes = read(os.path.join(case, "system", "fvSchemes"))
     except (OSError, FoamDictError) as err:
         return str(err)
     pimple = solution.get("PIMPLE", {})
     solvers = solution.get("solvers", {})
     # the preset's scheme, as silomesh writes it: nothing overridden
     preset = silomesh.PRESETS[silo["preset"]]
-    for k, v in silomesh.SCHEMES[preset["scheme"]]["numerics"]:
-        if str(gp.get(k, {"faceViscosity": "linear"}.get(k, 0))) != str(v):
-            return "%s = %s, not the preset's %s" % (k, gp.get(k), v)
+    scheme = silomesh.SCHEMES[preset["scheme"]]
+    face = schemes.get("interpolationSchemes", {}).get(
+        "interpolate(muEff)",
+        schemes.get("interpolationSchemes", {}).get("default"))
+    if isinstance(face, list):
+        face = " ".join(str(v) for v in face)
+    if str(face) != scheme["faceViscosity"]:
+        return "interpolate(muEff) = %s, not the preset's %s" % (
+            face, scheme["faceViscosity"])
+    transpose = schemes.get("viscousTranspose", {})
+    for k, v in silomesh.transpose_entries(preset):
+        if str(transpose.get(k)) != str(v):
+            return "viscousTranspose %s = %s, not the preset's %s" % (
+                k, transpose.get(k), v)
     for k, v in silomesh.solution_entries(preset):
         if str(pimple.get(k, {"consistent": "no"}.get(k))) != str(v):
             return "time stepping other than the preset's (PIMPLE %s = %s, " \

@@ -7,7 +7,8 @@ sub-dictionaries, ``//`` and ``/* */`` comments and the FoamFile header.
 A keyword-level ``$name;`` (merge the sub-dictionary ``name`` of an
 enclosing scope) is expanded, and ``#include "file"`` (relative to the
 including file, as OpenFOAM does) merges the file's entries where it
-stands; other macros and directives (``$var`` values, ``#calc``) are not
+stands.  A sub-dictionary given twice merges, as in OpenFOAM's default
+input mode; other macros and directives (``$var`` values, ``#calc``) are not
 understood, and a file using them is refused with a clear error rather
 than misread.
 """
@@ -23,8 +24,11 @@ class FoamDictError(ValueError):
     """A dictionary that cannot be read, or an entry that is bad."""
 
 
+#: A word may end in a parenthesised part without spaces, as OpenFOAM's
+#: scheme keywords do (div(rhoPhi,U), interpolate(muEff)): one word
 _TOKEN = re.compile(
-    r'\s*(?:(?P<str>"[^"]*")|(?P<punct>[{}();])|(?P<word>[^\s{}();"]+))')
+    r'\s*(?:(?P<str>"[^"]*")|(?P<word>[^\s{}();"]+'
+    r'(?:\((?:[^\s{}();"]|\([^\s{}();"]*\))*\))?)|(?P<punct>[{}();]))')
 
 
 def _strip_comments(text):
@@ -73,6 +77,17 @@ def _parse_list(toks):
     raise FoamDictError("unterminated list")
 
 
+def _merge(out, key, value):
+    """out[key] = value with OpenFOAM's default input mode (merge): a
+    dictionary given again merges into the earlier one, entry by entry;
+    any other entry replaces."""
+    if isinstance(value, dict) and isinstance(out.get(key), dict):
+        for k, v in value.items():
+            _merge(out[key], k, v)
+    else:
+        out[key] = value
+
+
 def _parse_dict(toks, top, parents=(), base=None):
     out = {}
     for key in toks:
@@ -110,7 +125,8 @@ def _parse_dict(toks, top, parents=(), base=None):
             except OSError as err:
                 raise FoamDictError("#include %s: %s" % (name, err)) from None
             inc.pop("FoamFile", None)
-            out.update(inc)
+            for k, v in inc.items():
+                _merge(out, k, v)
             continue
         if key.startswith("#"):
             raise FoamDictError("directive %r is not supported here" % key)
@@ -119,8 +135,9 @@ def _parse_dict(toks, top, parents=(), base=None):
             if tok == "{":
                 if vals:
                     raise FoamDictError("bad entry %r" % key)
-                out[key] = _parse_dict(toks, top=False,
-                                       parents=parents + (out,), base=base)
+                _merge(out, key, _parse_dict(toks, top=False,
+                                             parents=parents + (out,),
+                                             base=base))
                 break
             if tok == ";":
                 out[key] = vals[0] if len(vals) == 1 else vals

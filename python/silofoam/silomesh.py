@@ -44,10 +44,11 @@ over the length a geometric growth by ``expansionRatio`` would take).
 gmshToFoam reads either, and extrudeMesh (``system/extrudeMeshDict``)
 rotates it into the same wedge, collapsing the axis edges into prisms.
 ``mesh_commands`` lists the utilities.
-silomesh adds ``transposeAtWalls zero`` (without it the converged scheme
-diverges at the cone wall) and ``ddtFluxCorrection full`` (without it the
+silomesh writes the exact wall traction (viscousTranspose
+``wallTraction zero``; without it the converged scheme diverges at the
+cone wall) to presetSchemes and ``ddtFluxCorrection full`` (without it the
 30-degree hopper's flow rate followed the time step by tens of per cent)
-to presetNumerics for these meshes.
+to presetSolution for these meshes.
 Their flow rates are not yet resolution-independent (docs/numerics.md
 "The conical hopper"); silomesh says so when it writes one.
 
@@ -71,7 +72,8 @@ A preset fixes the mesh, the time stepping and the face viscosity (its
 ``system/presetControls`` (included by controlDict),
 ``system/presetSolution`` (included in fvSolution's PIMPLE),
 ``system/presetSolvers`` (included in fvSolution's solvers) and
-``system/presetNumerics`` (included by constant/granularProperties).
+``system/presetSchemes`` (included at the end of fvSchemes: the face
+viscosity and the viscousTranspose model).
 With ``cellsAcross`` or explicit graded entries the optional ``scheme``
 entry picks viscousLimit (default: the standard preset's controls),
 converged (the converged8 preset's) or courant (the fast preset's, with
@@ -198,26 +200,36 @@ GRADED_PRESET = dict(bulkCellSize=3.125, refinementMargin=9.375,
 #:   intermediate outer iteration is solved to relTol 0.01, the last one
 #:   to 1e-6 (a quarter less wall time; relTol 0.1 cost the one-orifice
 #:   fast preset 1.5 % of Q-hat, "2026-12-19").
-#: Each is written to system/presetSolution (fvSolution PIMPLE),
-#: system/presetNumerics (granularProperties) and system/presetSolvers
-#: (fvSolution solvers; empty where the case's own solvers hold).
+#: Each is written to system/presetSolution (fvSolution PIMPLE, with the
+#: face flux's ddtFluxCorrection), system/presetSchemes (fvSchemes: the
+#: face viscosity interpolate(muEff) and the viscousTranspose model) and
+#: system/presetSolvers (fvSolution solvers; empty where the case's own
+#: solvers hold).
 SCHEMES = {
     "viscousLimit": {
         "solution": [("momentumPredictor", "yes"), ("nOuterCorrectors", 1),
-                     ("nCorrectors", 3)],
-        "numerics": [("faceViscosity", "linear"),
-                     ("transposeStabilisation", 0)]},
+                     ("nCorrectors", 3), ("ddtFluxCorrection", "standard")],
+        "faceViscosity": "linear",
+        "viscousTranspose": [("type", "etaDifference"),
+                             ("wallTraction", "cellGradient"),
+                             ("stabilisation", 0),
+                             ("stabilisationFaces", "all")]},
     "converged": {
         "solution": [("momentumPredictor", "yes"), ("nOuterCorrectors", 4),
-                     ("nCorrectors", 1), ("consistent", "yes")],
-        "numerics": [("faceViscosity", "harmonic"),
-                     ("transposeStabilisation", 1)]},
+                     ("nCorrectors", 1), ("consistent", "yes"),
+                     ("ddtFluxCorrection", "standard")],
+        "faceViscosity": "grainHarmonic alpha.grains 0.99",
+        "viscousTranspose": [("type", "etaDifference"),
+                             ("wallTraction", "cellGradient"),
+                             ("stabilisation", 1),
+                             ("stabilisationFaces", "all")]},
 }
 SCHEMES["courant"] = {
-    "solution": SCHEMES["converged"]["solution"],
-    "numerics": SCHEMES["converged"]["numerics"]
-    + [("transposeAtWalls", "zero"), ("ddtFluxCorrection", "none"),
-       ("transposeStabilisationFaces", "bulk")],
+    "solution": [(k, "none" if k == "ddtFluxCorrection" else v)
+                 for k, v in SCHEMES["converged"]["solution"]],
+    "faceViscosity": SCHEMES["converged"]["faceViscosity"],
+    "viscousTranspose": [("type", "etaDifference"), ("wallTraction", "zero"),
+                         ("stabilisation", 1), ("stabilisationFaces", "bulk")],
     "solvers": [("U", [("solver", "PBiCGStab"), ("preconditioner", "DILU"),
                        ("tolerance", "1e-6"), ("relTol", "0.01")]),
                 ("UFinal", [("$U", None), ("relTol", "0")])]}
@@ -1121,7 +1133,7 @@ def read_silo_dict(case, limits=None, check_size=True):
 #: siloDict entries that change a preset's (or an explicit scheme's) time
 #: stepping: its outer iterations and its largest step
 OVERRIDES = ("nOuterCorrectors", "maxDeltaT")
-#: granularProperties ddtFluxCorrection values (ddtFluxCorrection.H)
+#: fvSolution PIMPLE ddtFluxCorrection values (ddtFluxCorrection.H)
 DDT_FLUX_CORRECTIONS = ("standard", "full", "none")
 
 
@@ -1242,19 +1254,25 @@ def _entries(pairs):
     return "".join("%-15s %s;\n" % (k, v) for k, v in pairs)
 
 
-def solution_entries(controls):
+def solution_entries(controls, hopper=False):
     """The PIMPLE entries of a preset: its scheme's, with the preset's own
-    nOuterCorrectors where it sets one (accurate)."""
-    return [(k, controls.get(k, v) if k == "nOuterCorrectors" else v)
+    nOuterCorrectors where it sets one (accurate), and the face flux's
+    ddtFluxCorrection of a conical hopper (HOPPER_SOLUTION) or of the
+    siloDict."""
+    own = dict(HOPPER_SOLUTION) if hopper else {}
+    own.update((k, controls[k]) for k in ("nOuterCorrectors",
+                                          "ddtFluxCorrection")
+               if k in controls)
+    return [(k, own.get(k, v))
             for k, v in SCHEMES[controls["scheme"]]["solution"]]
 
 
-def preset_solution(controls):
+def preset_solution(controls, hopper=False):
     """Text of system/presetSolution (included in fvSolution's PIMPLE)."""
     return (HEADER % "presetSolution"
             + "// preset %s, scheme %s\n" % (controls["preset"],
                                              controls["scheme"])
-            + _entries(solution_entries(controls)))
+            + _entries(solution_entries(controls, hopper)))
 
 
 def preset_solvers(controls):
@@ -1296,38 +1314,41 @@ def solver_settings(scheme):
 #:   flow rate (16 cells across the orifice) moved by -40 % per halving
 #:   of the step; with it, by +1 ... +2 % (at 45 degrees, or 32 cells, it
 #:   still follows the step: docs/numerics.md "2026-12-20").
-HOPPER_NUMERICS = [("transposeAtWalls", "zero"), ("ddtFluxCorrection", "full")]
+HOPPER_TRANSPOSE = [("wallTraction", "zero")]
+HOPPER_SOLUTION = [("ddtFluxCorrection", "full")]
 
 
-def preset_numerics(controls, hopper=False):
-    """Text of system/presetNumerics (included by granularProperties): the
-    scheme's entries, those a hopper changes and siloDict's
-    ddtFluxCorrection, each replacing the one of the same name before."""
-    numerics = list(SCHEMES[controls["scheme"]]["numerics"])
-    blocks = [("", numerics)]
-    if hopper:
-        blocks.append(("// the conical hopper\n", HOPPER_NUMERICS))
-    if "ddtFluxCorrection" in controls:
-        blocks.append(("// siloDict\n", [("ddtFluxCorrection",
-                                           controls["ddtFluxCorrection"])]))
-    text = HEADER % "presetNumerics" + "// preset %s, scheme %s\n" % (
-        controls["preset"], controls["scheme"])
-    for i, (title, entries) in enumerate(blocks):
-        later = {k for _, e in blocks[i + 1:] for k, _ in e}
-        kept = [kv for kv in entries if kv[0] not in later]
-        text += (title if kept else "") + _entries(kept)
-    return text
+def transpose_entries(controls, hopper=False):
+    """The viscousTranspose entries (fvSchemes) of a preset's scheme, with
+    a conical hopper's wall traction."""
+    own = dict(HOPPER_TRANSPOSE) if hopper else {}
+    return [(k, own.get(k, v))
+            for k, v in SCHEMES[controls["scheme"]]["viscousTranspose"]]
+
+
+def preset_schemes(controls, hopper=False):
+    """Text of system/presetSchemes (included at the end of fvSchemes): the
+    face viscosity and the viscousTranspose model of the preset's scheme,
+    with the conical hopper's wall traction."""
+    return (HEADER % "presetSchemes"
+            + "// preset %s, scheme %s\n" % (controls["preset"],
+                                             controls["scheme"])
+            + "interpolationSchemes\n{\n    interpolate(muEff) %s;\n}\n\n"
+            % SCHEMES[controls["scheme"]]["faceViscosity"]
+            + "viscousTranspose\n{\n" + "".join(
+                "    %-19s %s;\n" % kv
+                for kv in transpose_entries(controls, hopper)) + "}\n")
 
 
 def write_case_dicts(case, limits=None):
     """Write the mesh and case dictionaries of case/system/siloDict;
     nothing when the siloDict is refused.  limits: as read_silo_dict's."""
     geo = read_silo_dict(case, limits)
+    hopper = geo.hopper is not None
     files = [("presetControls", preset_controls(geo.controls)),
-             ("presetSolution", preset_solution(geo.controls)),
+             ("presetSolution", preset_solution(geo.controls, hopper)),
              ("presetSolvers", preset_solvers(geo.controls)),
-             ("presetNumerics", preset_numerics(geo.controls,
-                                                hopper=geo.hopper is not None)),
+             ("presetSchemes", preset_schemes(geo.controls, hopper)),
              ("setFieldsDict", geo.set_fields_dict())] + geo.mesh_files()
     for name, text in files:
         with open(os.path.join(case, "system", name), "w") as f:

@@ -31,7 +31,7 @@ import pytest
 
 from conftest import MEDIUM, WORK, transport_properties
 from foamcase import run, write_dict
-from solvercase import control
+from solvercase import control, solution
 from verification.test_column_at_rest import make_column
 
 TP, GP = "transportProperties", "granularProperties"
@@ -176,23 +176,13 @@ GRANULAR_CASES = [
      [GP, "Unknown entry 'bodyForceDirectoin'"]),
     ("zero_body_force_direction", {"bodyForceDirection": "(0 0 0)"},
      [GP, "bodyForceDirection", "zero length"]),
-    ("bad_viscousTranspose", {"viscousTranspose": "explicit"},
-     [GP, "viscousTranspose", "explicit", "etaDifference"]),
-    ("bad_faceViscosity", {"faceViscosity": "harmonical"},
-     [GP, "faceViscosity", "harmonical", "linear", "harmonic"]),
-    ("bad_transposeAtWalls", {"transposeAtWalls": "none"},
-     [GP, "transposeAtWalls", "none", "cellGradient", "zero"]),
-    ("bad_ddtFluxCorrection", {"ddtFluxCorrection": "off"},
-     [GP, "ddtFluxCorrection", "off", "standard", "full", "none"]),
-    ("bad_transposeStabilisationFaces",
-     {"transposeStabilisationFaces": "interior"},
-     [GP, "transposeStabilisationFaces", "interior", "all", "bulk"]),
-    ("negative_transposeStabilisation", {"transposeStabilisation": -1},
-     [GP, "transposeStabilisation", "-1", "[0, 10]"]),
-    ("transposeStabilisation_without_etaDifference",
-     {"transposeStabilisation": 1, "viscousTranspose": "none"},
-     [GP, "transposeStabilisation", "needs viscousTranspose etaDifference",
-      "allowed with none: 0"]),
+    ("moved_faceViscosity", {"faceViscosity": "harmonic"},
+     [GP, "faceViscosity", "numerical choice", "system/fvSchemes",
+      "interpolate(muEff)"]),
+    ("moved_viscousTranspose", {"viscousTranspose": "none"},
+     [GP, "viscousTranspose", "numerical choice", "system/fvSchemes"]),
+    ("moved_ddtFluxCorrection", {"ddtFluxCorrection": "full"},
+     [GP, "ddtFluxCorrection", "numerical choice", "system/fvSolution PIMPLE"]),
     ("friction_F_and_mu_w",
      {"wallFriction": dict(FRICTION_MU_W, F=0.5)}, [GP, "not both"]),
     ("friction_no_coefficient", {"wallFriction": {"type": "HeleShaw"}},
@@ -209,6 +199,53 @@ GRANULAR_CASES = [
     ("dilatancy_none_with_phiG", {"dilatancy": {"type": "none",
                                                 "phiG": 0.2}},
      [GP, "Unknown entry 'phiG'"]),
+]
+
+
+ETA_DIFFERENCE = {"type": "etaDifference"}
+
+# (label, fvSchemes entries, texts): the numerics of the viscous stress
+SCHEMES_CASES = [
+    ("transpose_bad_type", {"viscousTranspose": {"type": "explicit"}},
+     ["fvSchemes/viscousTranspose", "explicit", "etaDifference", "interFoam",
+      "none"]),
+    ("transpose_misspelled_dict", {"viscousTranpose": ETA_DIFFERENCE},
+     ["fvSchemes", "Unknown entry 'viscousTranpose'"]),
+    ("transpose_bad_wallTraction",
+     {"viscousTranspose": dict(ETA_DIFFERENCE, wallTraction="none")},
+     ["viscousTranspose", "wallTraction", "none", "cellGradient", "zero"]),
+    ("transpose_bad_stabilisationFaces",
+     {"viscousTranspose": dict(ETA_DIFFERENCE, stabilisationFaces="inner")},
+     ["viscousTranspose", "stabilisationFaces", "inner", "all", "bulk"]),
+    ("transpose_negative_stabilisation",
+     {"viscousTranspose": dict(ETA_DIFFERENCE, stabilisation=-1)},
+     ["viscousTranspose", "stabilisation", "-1", "[0, 10]"]),
+    ("transpose_misspelled_entry",
+     {"viscousTranspose": dict(ETA_DIFFERENCE, stabilization=1)},
+     ["viscousTranspose", "Unknown entry 'stabilization'"]),
+    ("transpose_stabilisation_without_etaDifference",
+     {"viscousTranspose": {"type": "none", "stabilisation": 1}},
+     ["viscousTranspose", "Unknown entry 'stabilisation'"]),
+    ("grainHarmonic_alphaBulk_above_1",
+     {"interpolationSchemes": {"default": "linear", "interpolate(muEff)":
+                               "grainHarmonic alpha.grains 1.5"}},
+     ["grainHarmonic", "1.5", "(0, 1]"]),
+    ("grainHarmonic_no_alphaBulk",
+     {"interpolationSchemes": {"default": "linear", "interpolate(muEff)":
+                               "grainHarmonic alpha.grains"}},
+     ["grainHarmonic", "alpha.grains 0.99"]),
+    ("grainHarmonic_unknown_alpha",
+     {"interpolationSchemes": {"default": "linear", "interpolate(muEff)":
+                               "grainHarmonic alpha.sand 0.99"}},
+     ["grainHarmonic", "no field alpha.sand", "alpha.grains"]),
+]
+
+# (label, PIMPLE entries, texts)
+PIMPLE_CASES = [
+    ("bad_ddtFluxCorrection", {"ddtFluxCorrection": "off"},
+     ["fvSolution", "ddtFluxCorrection", "off", "standard", "full", "none"]),
+    ("misspelled_pimple_entry", {"ddtFluxCorection": "none"},
+     ["fvSolution", "Unknown entry 'ddtFluxCorection'"]),
 ]
 
 
@@ -301,6 +338,26 @@ def test_bad_granular_properties(prior_run, case_dir, label, entries, expect):
     refused(case_dir, expect, changed=("constant/" + GP,))
 
 
+@pytest.mark.parametrize("label,entries,expect", SCHEMES_CASES,
+                         ids=[c[0] for c in SCHEMES_CASES])
+def test_bad_viscous_stress_numerics(prior_run, case_dir, label, entries,
+                                     expect):
+    from solvercase import SCHEMES
+    copy_prior(prior_run, case_dir)
+    schemes = dict(SCHEMES, **entries)
+    write_dict(os.path.join(case_dir, "system", "fvSchemes"), schemes)
+    refused(case_dir, expect, changed=("system/fvSchemes",))
+
+
+@pytest.mark.parametrize("label,entries,expect", PIMPLE_CASES,
+                         ids=[c[0] for c in PIMPLE_CASES])
+def test_bad_pimple_entry(prior_run, case_dir, label, entries, expect):
+    copy_prior(prior_run, case_dir)
+    write_dict(os.path.join(case_dir, "system", "fvSolution"),
+               solution(entries))
+    refused(case_dir, expect, changed=("system/fvSolution",))
+
+
 @pytest.mark.parametrize("model", ["muI", "nonlocalFluidity"])
 def test_bad_transport_model_name(prior_run, case_dir, model):
     copy_prior(prior_run, case_dir)
@@ -343,14 +400,14 @@ def test_full_ddt_flux_correction_needs_euler(prior_run, case_dir):
     """ddtFluxCorrection full cancels 1/dt of the Euler scheme only."""
     from solvercase import SCHEMES
     copy_prior(prior_run, case_dir)
-    write_dict(os.path.join(case_dir, "constant", GP),
-               {"ddtFluxCorrection": "full"})
+    write_dict(os.path.join(case_dir, "system", "fvSolution"),
+               solution({"ddtFluxCorrection": "full"}))
     schemes = dict(SCHEMES, ddtSchemes={"default": "CrankNicolson 0.9"})
     write_dict(os.path.join(case_dir, "system", "fvSchemes"), schemes)
-    refused(case_dir, [GP, "ddtFluxCorrection", "full", "Euler",
+    refused(case_dir, ["fvSolution", "ddtFluxCorrection", "full", "Euler",
                        "CrankNicolson", "allowed with CrankNicolson: "
                        "standard, none"],
-            changed=("constant/" + GP, "system/fvSchemes"))
+            changed=("system/fvSolution", "system/fvSchemes"))
 
 
 def test_missing_granular_properties(prior_run, case_dir):

@@ -331,6 +331,12 @@ def test_scheme_files(case_dir, lines, scheme, n_outer):
     pimple = solution["PIMPLE"]
     gp = foamdict.read(os.path.join(case_dir, "constant",
                                     "granularProperties"))
+    schemes = foamdict.read(os.path.join(case_dir, "system", "fvSchemes"))
+    vt = schemes["viscousTranspose"]
+    face = schemes["interpolationSchemes"]["interpolate(muEff)"]
+    face = " ".join(map(str, face)) if isinstance(face, list) else face
+    assert schemes["interpolationSchemes"]["default"] == "linear"
+    assert vt["type"] == "etaDifference"
     if scheme in ("converged", "courant"):
         assert "maxViscousNo" not in ctrl
         if scheme == "courant":         # maxCo sets dt; 0.025 is a cap
@@ -343,22 +349,25 @@ def test_scheme_files(case_dir, lines, scheme, n_outer):
             assert solvers["U"]["relTol"] == 0.01
             assert solvers["UFinal"]["relTol"] == 0
             assert solvers["UFinal"]["tolerance"] == 1e-6
-            assert gp["transposeStabilisationFaces"] == "bulk"
+            assert vt["stabilisationFaces"] == "bulk"
         else:
             assert ctrl["maxDeltaT"] <= 0.0125
+            assert vt["stabilisationFaces"] == "all"
         assert pimple["consistent"] == "yes" and pimple["nCorrectors"] == 1
-        assert gp["faceViscosity"] == "harmonic"
-        assert gp["transposeStabilisation"] == 1
-        assert gp.get("transposeAtWalls", "cellGradient") == (
+        assert face == "grainHarmonic alpha.grains 0.99"
+        assert vt["stabilisation"] == 1
+        assert vt["wallTraction"] == (
             "zero" if scheme == "courant" else "cellGradient")
-        assert gp.get("ddtFluxCorrection", "standard") == (
+        assert pimple["ddtFluxCorrection"] == (
             "none" if scheme == "courant" else "standard")
     else:
         assert ctrl["maxViscousNo"] == 5 and ctrl["maxDeltaT"] == 0.05
         assert pimple["nCorrectors"] == 3
         assert "consistent" not in pimple
-        assert gp["faceViscosity"] == "linear"
-        assert gp["transposeStabilisation"] == 0
+        assert face == "linear"
+        assert vt["stabilisation"] == 0
+        assert vt["wallTraction"] == "cellGradient"
+        assert pimple["ddtFluxCorrection"] == "standard"
     assert pimple["nOuterCorrectors"] == n_outer
     assert pimple["nNonOrthogonalCorrectors"] == 0
     assert gp["dilatancy"] == {"type": "none"}
@@ -418,24 +427,26 @@ def test_hopper_warnings(case_dir, cap, outer, eta, cells, angle, warned):
         assert line.startswith(start)
 
 
-@pytest.mark.parametrize("lines,expected", [
-    ("", {"transposeAtWalls": "zero", "ddtFluxCorrection": "full"}),
-    ("ddtFluxCorrection none;\n", {"transposeAtWalls": "zero",
-                                    "ddtFluxCorrection": "none"}),
-])
-def test_hopper_numerics(case_dir, lines, expected):
-    """A conical hopper's presetNumerics: the courant scheme's entries
-    with the exact wall traction and the full flux correction in place of
-    the scheme's none (docs/numerics.md "2026-12-20"), or siloDict's
-    ddtFluxCorrection where it gives one; each entry once."""
+@pytest.mark.parametrize("lines,ddt", [("", "full"),
+                                       ("ddtFluxCorrection none;\n", "none")])
+def test_hopper_numerics(case_dir, lines, ddt):
+    """A conical hopper's presetSchemes and presetSolution: the courant
+    scheme's entries with the exact wall traction and the full flux
+    correction in place of the scheme's none (docs/numerics.md
+    "2026-12-20"), or siloDict's ddtFluxCorrection where it gives one;
+    each entry once."""
     import os
     import re
     from silofoam import foamdict, silomesh
     tutorial_with(case_dir, "conicalHopper", "preset fast;\n" + lines)
     silomesh.write_case_dicts(case_dir)
-    path = os.path.join(case_dir, "system", "presetNumerics")
-    gp = foamdict.read(path)
-    for key, value in expected.items():
-        assert gp[key] == value
-        assert len(re.findall(r"(?m)^%s\s" % key, open(path).read())) == 1
-    assert gp["faceViscosity"] == "harmonic"
+    schemes = foamdict.read(os.path.join(case_dir, "system", "presetSchemes"))
+    assert schemes["viscousTranspose"] == {
+        "type": "etaDifference", "wallTraction": "zero", "stabilisation": 1,
+        "stabilisationFaces": "bulk"}
+    assert schemes["interpolationSchemes"]["interpolate(muEff)"] == [
+        "grainHarmonic", "alpha.grains", 0.99]
+    path = os.path.join(case_dir, "system", "presetSolution")
+    assert foamdict.read(path)["ddtFluxCorrection"] == ddt
+    assert len(re.findall(r"(?m)^ddtFluxCorrection\s", open(path).read())) \
+        == 1

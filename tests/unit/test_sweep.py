@@ -351,7 +351,7 @@ def test_coulomb_wall_option(tmp_path):
 
 def test_ddt_flux_correction_option(tmp_path, capsys):
     """--ddt-flux-correction X: siloDict ddtFluxCorrection X (once), which
-    silomesh writes to presetNumerics in place of the hopper's full, and
+    silomesh writes to presetSolution in place of the hopper's full, and
     a folder suffix; a value outside the three is refused."""
     top = str(tmp_path / "hop")
     assert sweep.main(["hopper", "--values", "30", "--preset", "fast",
@@ -364,8 +364,8 @@ def test_ddt_flux_correction_option(tmp_path, capsys):
                              "siloDict"))["ddtFluxCorrection"] == "none"
     from silofoam import silomesh
     geo = silomesh.read_silo_dict(case)
-    numerics = silomesh.preset_numerics(geo.controls, hopper=True)
-    assert re.findall(r"(?m)^ddtFluxCorrection\s.*$", numerics) == [
+    solution = silomesh.preset_solution(geo.controls, hopper=True)
+    assert re.findall(r"(?m)^ddtFluxCorrection\s.*$", solution) == [
         "ddtFluxCorrection none;"]
     assert "--job-name=hopper_ddtnone" in open(
         os.path.join(top, "slurm.sh")).read()

@@ -388,21 +388,21 @@ def test_conical_hopper_wall_traction(case_dir, traction):
     3e-6, MULES) and the grain
     mass balance closed to 1e-6 and Q_hat within 1 % of the reference
     measured with this solver; with the extrapolated cell gradient
-    (transposeAtWalls cellGradient) the guard stops it at a cell next to
+    (viscousTranspose wallTraction cellGradient) the guard stops it at a cell next to
     the cone wall (measured at t = 0.84)."""
     from silofoam import flowrate
     case = os.path.join(case_dir, "hopper")
     hopper_case(case, 30, "hopperMesh gmsh;\n")
     run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
         log="log.silomesh")
-    numerics = os.path.join(case, "system", "presetNumerics")
+    numerics = os.path.join(case, "system", "presetSchemes")
     with open(numerics) as f:
         text = f.read()
-    assert re.search(r"(?m)^transposeAtWalls\s+zero;", text)
+    assert re.search(r"(?m)^\s*wallTraction\s+zero;", text)
     if traction != "zero":
         with open(numerics, "w") as f:
-            f.write(text.replace("transposeAtWalls zero;",
-                                 "transposeAtWalls %s;" % traction))
+            f.write(re.sub(r"(?m)^(\s*wallTraction\s+)zero;",
+                           r"\g<1>%s;" % traction, text))
     fill_to(case, 1.5)
     if traction == "zero":
         run("granularInterFoam", case, log="log.granularInterFoam")

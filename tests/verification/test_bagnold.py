@@ -14,9 +14,9 @@ the pressure is lithostatic, p = rho g cos(theta) (h - y), and
 Gravity along the slope is applied as the explicit body force of
 granularInterFoam (bodyForceDirection), so p_rgh stays periodic.
 
-Checks, for both face interpolations of eta (granularProperties
-faceViscosity linear and harmonic), and with the courant scheme's
-converged steps (SIMPLEC, 4 outer iterations, transposeAtWalls zero,
+Checks, for both face interpolations of eta (fvSchemes interpolate(muEff)
+linear and grainHarmonic), and with the courant scheme's converged steps
+(SIMPLEC, 4 outer iterations, viscousTranspose wallTraction zero,
 ddtFluxCorrection none): RMS(u - u_exact)/u_surface <= 0.02
 over the grain cells and
 max|p - p_exact| <= 1 % of rho g cos(theta) h.
@@ -32,7 +32,7 @@ from conftest import MEDIUM
 from foamcase import block_box, read_internal_scalar, read_internal_vector
 from foamcase import run, write_dict
 from silofoam import silomesh
-from solvercase import control, fill_fields, write_common
+from solvercase import control, fill_fields, schemes, write_common
 
 TAN_THETA = 0.8
 H_GRAIN = 20.0
@@ -50,10 +50,15 @@ def bagnold(y, c=MEDIUM, tan=TAN_THETA, h=H_GRAIN):
     return u, p
 
 
-#: The courant scheme's coupling and numerics, as the presets write them:
-#: converged steps without the time-derivative flux correction
+#: The courant scheme's coupling and transpose term, as the presets write
+#: them: converged steps without the time-derivative flux correction
 COURANT_PIMPLE = dict(silomesh.SCHEMES["courant"]["solution"])
-COURANT_NUMERICS = dict(silomesh.SCHEMES["courant"]["numerics"])
+COURANT_TRANSPOSE = dict(silomesh.SCHEMES["courant"]["viscousTranspose"])
+#: fvSchemes interpolate(muEff) of the two face viscosities
+FACE_VISCOSITY = {"linear": "linear",
+                  "harmonic": silomesh.SCHEMES["courant"]["faceViscosity"]}
+#: The courant scheme's fvSchemes
+COURANT_SCHEMES = schemes(FACE_VISCOSITY["harmonic"], COURANT_TRANSPOSE)
 
 
 def make_bagnold_case(path, face_viscosity="linear", scheme="viscousLimit"):
@@ -82,14 +87,15 @@ def make_incline_case(path, tan, h_grain, h_domain, ny, end, write, max_dt,
                block_box(1, ny, 1, 10.0, h_domain, 1.0, patches))
     write_dict(os.path.join(path, "system", "controlDict"),
                control(end, 1e-3, write, max_dt))
-    granular = {"bodyForceDirection": "(1 0 0)",
-                "faceViscosity": face_viscosity}
+    granular = {"bodyForceDirection": "(1 0 0)"}
     pimple = {"pRefPoint": "(5 %r 0.5)" % (h_domain - 0.1), "pRefValue": 0}
+    transpose = None
     if scheme == "courant":
-        granular.update(COURANT_NUMERICS)
-        granular["faceViscosity"] = face_viscosity
+        transpose = COURANT_TRANSPOSE
         pimple.update(COURANT_PIMPLE)
-    write_common(path, g, granular=granular, pimple_extra=pimple)
+    write_common(path, g, granular=granular, pimple_extra=pimple,
+                 fv_schemes=schemes(FACE_VISCOSITY[face_viscosity],
+                                    transpose))
     wall = {"type": "noSlip"}
     cyc = {"type": "cyclic"}
     empty = {"type": "empty"}

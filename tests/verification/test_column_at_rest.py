@@ -43,7 +43,7 @@ END = 20.0
 
 
 def make_column(path, coeffs=None, granular=None, pimple_extra=None,
-                end=END):
+                end=END, fv_schemes=None):
     patches = {
         "walls": ("wall", ["xmin", "xmax", "ymin"], {}),
         "atmosphere": ("patch", ["ymax"], {}),
@@ -54,7 +54,7 @@ def make_column(path, coeffs=None, granular=None, pimple_extra=None,
     write_dict(os.path.join(path, "system", "controlDict"),
                control(end, 1e-3, end, 0.05))
     write_common(path, (0.0, -1.0, 0.0), coeffs=coeffs, granular=granular,
-                 pimple_extra=pimple_extra)
+                 pimple_extra=pimple_extra, fv_schemes=fv_schemes)
     empty = {"type": "empty"}
     fill_fields(
         path, FILL, WIDTH,
@@ -72,8 +72,9 @@ def make_column(path, coeffs=None, granular=None, pimple_extra=None,
          "frontAndBack": empty})
 
 
-def run_column(case_dir, granular=None, pimple_extra=None):
-    make_column(case_dir, granular=granular, pimple_extra=pimple_extra)
+def run_column(case_dir, granular=None, pimple_extra=None, fv_schemes=None):
+    make_column(case_dir, granular=granular, pimple_extra=pimple_extra,
+                fv_schemes=fv_schemes)
     run("granularInterFoam", case_dir, log="log.granularInterFoam")
     t = latest_time(case_dir)
     assert abs(float(t) - END) < 1e-6
@@ -115,8 +116,8 @@ def test_column_at_rest(case_dir):
 
 
 def test_column_interFoam_stress_form_is_caught(case_dir):
-    perr, umax, Ueta = run_column(case_dir, granular={
-        "viscousTranspose": "interFoam"})
+    perr, umax, Ueta = run_column(case_dir, fv_schemes=schemes(
+        transpose={"type": "interFoam"}))
     assert perr > 0.01 or umax > 1e-3 * Ueta
     fit, bottom = wall_loads(case_dir)
     assert fit["K_mu_w"] > 0.005 or bottom < 0.99

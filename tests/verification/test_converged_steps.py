@@ -22,7 +22,15 @@ import re
 import pytest
 
 from foamcase import run
+from silofoam import silomesh
+from solvercase import schemes
 from verification.test_column_at_rest import make_column, run_column
+
+#: fvSchemes interpolate(muEff) of the two face viscosities
+FACE = {"linear": "linear",
+        "harmonic": silomesh.SCHEMES["converged"]["faceViscosity"]}
+#: presetSchemes' entry that makes the face viscosity linear
+LINEAR_FACE = "interpolationSchemes { interpolate(muEff) linear; }\n"
 
 CONVERGED = {"consistent": "yes", "nOuterCorrectors": 4,
              # U's normalised residual of a column at rest is noise at
@@ -39,27 +47,24 @@ CONVERGED = {"consistent": "yes", "nOuterCorrectors": 4,
 def test_column_at_rest_converged_steps(case_dir, stabilisation, face, flux,
                                         faces):
     """With and without both-sides diffusion of the transpose term
-    (granularProperties transposeStabilisation): it cancels in a
+    (fvSchemes viscousTranspose stabilisation): it cancels in a
     converged step, so the exact solution is kept; also with the
     harmonic face viscosity of the converged presets, and without the
     time-derivative flux correction of the courant scheme
     (ddtFluxCorrection none), and with the diffusion on the bulk faces
-    only (transposeStabilisationFaces bulk)."""
-    granular, pimple = {"faceViscosity": face}, CONVERGED
-    if flux != "standard":
-        granular["ddtFluxCorrection"] = flux
-    if faces != "all":
-        granular["transposeStabilisationFaces"] = faces
+    only (stabilisationFaces bulk)."""
+    transpose = {"stabilisationFaces": faces}
+    pimple = dict(CONVERGED, ddtFluxCorrection=flux)
     if stabilisation:
         # the lagged Laplacian of velocities of 1e-11 keeps U's normalised
         # residual at round-off level 1e-2: the criteria are p_rgh and eta
         # here, and the exactness of U is checked below (umax)
-        granular["transposeStabilisation"] = stabilisation
-        pimple = dict(CONVERGED, residualControl={
+        transpose["stabilisation"] = stabilisation
+        pimple["residualControl"] = {
             k: v for k, v in CONVERGED["residualControl"].items()
-            if k != "U"})
+            if k != "U"}
     perr, umax, Ueta = run_column(case_dir, pimple_extra=pimple,
-                                  granular=granular)
+                                  fv_schemes=schemes(FACE[face], transpose))
     assert perr <= 0.01
     assert umax <= 1e-3 * Ueta
     log = open(os.path.join(case_dir, "log.granularInterFoam")).read()
@@ -103,7 +108,7 @@ def test_courant_scheme_beyond_the_viscous_limit(traction):
     here, to compare at one dt), a viscous number 1800 dt/dx_o^2 of 130
     at the orifice cells: it runs, every step converged in its 4 outer
     iterations logged.  With the extrapolated cell-gradient traction
-    (transposeAtWalls cellGradient, the converged presets' own) the guard
+    (wallTraction cellGradient, the converged presets' own) the guard
     stops the same run (measured at t = 0.51, in a floor cell)."""
     from silocase import edit, silo_case
     case = silo_case("test_converged_steps", "courant_" + traction,
@@ -111,11 +116,11 @@ def test_courant_scheme_beyond_the_viscous_limit(traction):
                      control={"endTime": 1.5, "writeInterval": 1.5})
     edit(case, "system/presetControls", r"(?m)^maxDeltaT\s+[^;]+;",
          "maxDeltaT 0.025;")
-    numerics = open(os.path.join(case, "system", "presetNumerics")).read()
-    assert re.search(r"(?m)^transposeAtWalls\s+zero;", numerics)
+    numerics = open(os.path.join(case, "system", "presetSchemes")).read()
+    assert re.search(r"(?m)^\s*wallTraction\s+zero;", numerics)
     if traction != "zero":
-        edit(case, "system/presetNumerics", r"(?m)^transposeAtWalls\s+zero;",
-             "transposeAtWalls %s;" % traction)
+        edit(case, "system/presetSchemes", r"(?m)^(\s*wallTraction)\s+zero;",
+             r"\1 %s;" % traction)
     code, out = run("granularInterFoam", case, log="log.granularInterFoam",
                     check=False)
     steps = [float(t) for t in re.findall(r"(?m)^deltaT = (\S+)", out)]
@@ -157,10 +162,9 @@ def test_courant_scheme_reaches_the_dt_limit_on_the_coarse_silo():
     case = silo_case("test_converged_steps", "coarse_courant", cells=96,
                      scheme="courant",
                      control={"endTime": 16, "writeInterval": 16})
-    with open(os.path.join(case, "system", "presetNumerics"), "a") as f:
-        f.write("faceViscosity   linear;\n")
+    with open(os.path.join(case, "system", "presetSchemes"), "a") as f:
+        f.write(LINEAR_FACE)
     out = run("granularInterFoam", case, log="log.granularInterFoam")[1]
-    assert "faceViscosity linear" in out
     res, _ = flowrate.analyse(case, ["outletLeft", "outletRight"],
                               t_skip=8.0)
     q = res["Q_hat"]
@@ -174,7 +178,7 @@ def test_courant_scheme_reaches_the_dt_limit_on_the_coarse_silo():
 
 
 def test_bulk_stabilisation_keeps_the_air_calm():
-    """transposeStabilisationFaces bulk (part of the courant scheme since
+    """viscousTranspose stabilisationFaces bulk (part of the courant scheme since
     2026-12-19): the both-sides diffusion only between grain-bulk cells.
     On the free surface its coefficient |eta_N - eta_P| is about etaMax,
     and with 4 outer iterations at dt 0.025 its lag drives the air: the
@@ -191,13 +195,13 @@ def test_bulk_stabilisation_keeps_the_air_calm():
                      scheme="courant",
                      control={"endTime": 4, "writeInterval": 4,
                               "writeFormat": "ascii"})
-    numerics = os.path.join(case, "system", "presetNumerics")
-    assert re.search(r"(?m)^transposeStabilisationFaces\s+bulk;",
+    numerics = os.path.join(case, "system", "presetSchemes")
+    assert re.search(r"(?m)^\s*stabilisationFaces\s+bulk;",
                      open(numerics).read())
     with open(numerics, "a") as f:
-        f.write("faceViscosity   linear;\n")
+        f.write(LINEAR_FACE)
     out = run("granularInterFoam", case, log="log.granularInterFoam")[1]
-    assert "transposeStabilisationFaces bulk" in out
+    assert "stabilisationFaces bulk" in out
     run("postProcess -func writeCellCentres -time 4", case,
         log="log.writeCellCentres")
     alpha = read_internal_scalar(os.path.join(case, "4", "alpha.grains"))

@@ -44,7 +44,7 @@ from foamcase import block_box, read_internal_scalar, read_internal_vector
 from foamcase import run, write_dict
 from solvercase import control, fill_fields, solution, write_common
 from silofoam import flowrate
-from verification.test_bagnold import (COURANT_NUMERICS, COURANT_PIMPLE,
+from verification.test_bagnold import (COURANT_SCHEMES, COURANT_PIMPLE,
                                        H_DOMAIN, H_GRAIN, NY, TAN_THETA)
 
 PHI_MAX, PHI_MIN, PHI_G = 0.6, 0.2, 0.2
@@ -77,10 +77,12 @@ def make_open_chute(path, dilatancy, end=END, scheme="viscousLimit"):
     write_dict(os.path.join(path, "system", "controlDict"), ctrl)
     granular = {"bodyForceDirection": "(1 0 0)", "dilatancy": dilatancy}
     pimple = {}
+    fv_schemes = None
     if scheme == "courant":
-        granular.update(COURANT_NUMERICS)
+        fv_schemes = COURANT_SCHEMES
         pimple.update(COURANT_PIMPLE)
-    write_common(path, g, granular=granular, pimple_extra=pimple)
+    write_common(path, g, granular=granular, pimple_extra=pimple,
+                 fv_schemes=fv_schemes)
     # grain mass is conserved to the tolerance of the implicit alpha
     # predictor: 1e-10 gave a drift of 1e-8 per 100 time units, 1e-15 one
     # of 1e-13 (measured)

@@ -28,6 +28,7 @@ runs on the cores).
 """
 
 import os
+import re
 
 from foamcase import run
 from silocase import edit
@@ -46,8 +47,9 @@ def flow_rate(case, dt, correction, start=3.0, end=4.0):
          r"\1\n        etaMaxCap   harmonic;")
     run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
         log="log.silomesh")
-    with open(os.path.join(case, "system", "presetNumerics")) as f:
-        assert "ddtFluxCorrection %s;" % correction in f.read()
+    with open(os.path.join(case, "system", "presetSolution")) as f:
+        assert re.search(r"(?m)^ddtFluxCorrection\s+%s;" % correction,
+                         f.read())
     fill_to(case, end)
     run("granularInterFoam", case, log="log.granularInterFoam")
     res, _ = flowrate.analyse(case, ["outlet"], t_skip=start)

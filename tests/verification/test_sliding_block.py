@@ -39,7 +39,7 @@ import pytest
 
 from foamcase import block_box, run, write_dict, write_field
 from solvercase import control, write_common
-from verification.test_bagnold import COURANT_NUMERICS, COURANT_PIMPLE
+from verification.test_bagnold import COURANT_SCHEMES, COURANT_PIMPLE
 
 F = 0.5
 P_REF = 100.0
@@ -67,11 +67,12 @@ def make_block(path, dt, end, friction=None, scheme="viscousLimit"):
     write_dict(os.path.join(path, "system", "controlDict"), ctrl)
     granular = {"wallFriction": friction or {"type": "HeleShaw", "F": F}}
     pimple = {"pRefPoint": "(0.5 0.5 0.5)", "pRefValue": P_REF}
+    fv_schemes = None
     if scheme == "courant":
-        granular.update(COURANT_NUMERICS)
+        fv_schemes = COURANT_SCHEMES
         pimple.update(COURANT_PIMPLE)
     write_common(path, (0.0, 0.0, 0.0), granular=granular,
-                 pimple_extra=pimple)
+                 pimple_extra=pimple, fv_schemes=fv_schemes)
     bc = {n: {"type": "cyclic"} for n in ("left", "right", "bottom", "top")}
     bc["frontAndBack"] = {"type": "empty"}
     write_field(os.path.join(path, "0", "U"), "volVectorField",

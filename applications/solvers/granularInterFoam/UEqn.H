@@ -16,7 +16,8 @@ License
     // Momentum, paper Eq. (1):
     //   d(rho U)/dt + div(rho U U) = -grad p + div(2 eta D) + rho g
     // with div(2 eta D) = div(eta grad U) + div(eta (grad U)^T), the second
-    // part in the form chosen in granularProperties (viscousTransposeTerm.H)
+    // part explicit, in the form chosen in fvSchemes viscousTranspose
+    // (viscousTransposeModel.H)
     MRF.correctBoundaryVelocity(U);
 
     // Mixture dynamic viscosity: alpha-weighted eta of grains and air (with
@@ -29,28 +30,26 @@ License
       : rho*turbulence->nuEff()
     );
 
-    // Its face values (granularProperties faceViscosity, faceViscosity.H)
-    const surfaceScalarField muEffFace
-    (
-        faceViscosity(granularProps, muEff, alpha1)
-    );
+    // Its face values: fvSchemes interpolationSchemes interpolate(muEff),
+    // linear or grainHarmonic (grainHarmonic.H)
+    const surfaceScalarField muEffFace(fvc::interpolate(muEff));
 
     fvVectorMatrix UEqn
     (
         fvm::ddt(rho, U) + fvm::div(rhoPhi, U)      // inertia
       + MRF.DDt(rho, U)
       - fvm::laplacian(muEffFace, U)                // div(eta grad U)
-      - viscousTransposeTerm(granularProps, muEff, muEffFace, alpha1, U)
+      - viscousTranspose->divEtaGradUT(muEff, muEffFace)
                                                     // div(eta (grad U)^T)
      ==
         fvOptions(rho, U)
     );
 
-    // Converged steps: both-sides diffusion of the explicit transpose term
-    // (granularProperties transposeStabilisation, viscousTransposeTerm.H)
-    if (granularProps.transposeStabilisation() > 0)
+    // Converged steps: the implicit stabilisation of the explicit term's
+    // lag (etaDifference stabilisation c > 0, etaDifference.H)
+    if (viscousTranspose->stabilised())
     {
-        UEqn += transposeStabilisation(granularProps, muEff, alpha1, U);
+        UEqn += viscousTranspose->stabilisation(muEff);
     }
 
     // Hele-Shaw front/back wall friction, paper Eq. (wall_NS): the implicit

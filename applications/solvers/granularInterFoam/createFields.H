@@ -130,6 +130,22 @@ autoPtr<wallFrictionModel> wallFriction
     wallFrictionModel::New(granularProps, alpha1, p)
 );
 
+// The explicit part of the viscous stress, div(eta (grad U)^T)
+// (fvSchemes/viscousTranspose; etaDifference if absent)
+autoPtr<viscousTransposeModel> viscousTranspose
+(
+    viscousTransposeModel::New(U, alpha1)
+);
+
+// The face viscosity's scheme (fvSchemes interpolationSchemes
+// interpolate(muEff): linear, or grainHarmonic between grain cells),
+// selected here once so that a bad entry stops the run before it starts
+Info<< "    interpolate(muEff) "
+    << surfaceInterpolationScheme<scalar>::New
+       (
+           mesh, mesh.interpolationScheme("interpolate(muEff)")
+       )->type() << nl;
+
 p == p_rgh + rho*gh;
 
 label pRefCell = 0;

@@ -12,9 +12,9 @@ License
 -------------------------------------------------------------------------------
 Description
     The time-derivative correction of the face flux (pEqn.H), as
-    granularProperties 'ddtFluxCorrection' says:
+    system/fvSolution PIMPLE 'ddtFluxCorrection' says:
 
-    standard (default)
+    standard
         OpenFOAM's fvc::ddtCorr(U, phi): c (phi_old - flux(U_old))/dt with
         the coupling coefficient c = 1 - min(|phi_old - flux(U_old)|/|phi_old|, 1)
         of v1712 and earlier (v1912 cannot set it).
@@ -31,10 +31,19 @@ Description
         the weight inside the flux, made the hopper follow the step again:
         docs/numerics.md "2026-12-20".)
 
-    none
+    none (default: the courant scheme's)
         No correction: the face flux from HbyA.  Its pressure smoothing is
         rAtU ~ dt/rho wherever inertia dominates the diagonal, so the
         steady state depends on dt (docs/numerics.md "2026-12-20").
+
+Usage
+    system/fvSolution:
+    \verbatim
+        PIMPLE
+        {
+            ddtFluxCorrection   full;   // standard | full | none
+        }
+    \endverbatim
 
 \*---------------------------------------------------------------------------*/
 
@@ -43,33 +52,59 @@ Description
 
 #include "fvcDdt.H"
 #include "fvcFlux.H"
-#include "granularProperties.H"
+#include "Enum.H"
+#include "granularEntryChecks.H"
 
 namespace Foam
 {
 
-//- Refuse 'ddtFluxCorrection full' with a ddt scheme other than Euler
-inline void checkDdtFluxCorrection
+//- Time-derivative corrections of the face flux
+enum class ddtFluxCorrectionType { standard, full, none };
+
+//- Names of the corrections
+static const Enum<ddtFluxCorrectionType> ddtFluxCorrectionNames
+({
+    { ddtFluxCorrectionType::standard, "standard" },
+    { ddtFluxCorrectionType::full, "full" },
+    { ddtFluxCorrectionType::none, "none" },
+});
+
+//- The correction of fvSolution PIMPLE (absent: none); full is refused
+//  with a ddt scheme other than Euler for ddtName
+inline ddtFluxCorrectionType readDdtFluxCorrection
 (
-    const granularProperties& props,
+    const dictionary& pimpleDict,
     const fvMesh& mesh,
     const word& ddtName
 )
 {
-    if (props.ddtFluxCorrection() != granularProperties::fluxCorrection::full)
+    const ddtFluxCorrectionType type
+    (
+        ddtFluxCorrectionNames[granularEntryChecks::readOptionalWord
+        (
+            pimpleDict,
+            "ddtFluxCorrection",
+            ddtFluxCorrectionNames.names(),
+            "none"
+        )]
+    );
+    Info<< "    ddtFluxCorrection " << ddtFluxCorrectionNames[type] << nl;
+
+    if (type != ddtFluxCorrectionType::full)
     {
-        return;
+        return type;
     }
     const word scheme(mesh.ddtScheme(ddtName)[0].wordToken());
     if (scheme != "Euler")
     {
-        FatalIOErrorInFunction(props)
-            << "Entry 'ddtFluxCorrection' in dictionary " << props.name()
+        FatalIOErrorInFunction(pimpleDict)
+            << "Entry 'ddtFluxCorrection' in dictionary " << pimpleDict.name()
             << " = full needs the Euler scheme for " << ddtName
             << " in system/fvSchemes ddtSchemes, not " << scheme << "."
             << nl << "    allowed with " << scheme << ": standard, none"
             << nl << exit(FatalIOError);
     }
+    return type;
 }
 
 
@@ -78,7 +113,6 @@ inline void checkDdtFluxCorrection
 //  zero on fixed-value velocity patches
 inline tmp<surfaceScalarField> fullDdtFluxCorrection
 (
-    const granularProperties& props,
     const volScalarField& rho,
     const volScalarField& rAU,
     const volVectorField& U,
@@ -89,11 +123,12 @@ inline tmp<surfaceScalarField> fullDdtFluxCorrection
     const fvMesh& mesh = U.mesh();
     if (Uf.valid())
     {
-        FatalIOErrorInFunction(props)
-            << "Entry 'ddtFluxCorrection' in dictionary " << props.name()
+        FatalErrorInFunction
+            << "Entry 'ddtFluxCorrection' in dictionary "
+            << mesh.solutionDict().name() << "/PIMPLE"
             << " = full is for static meshes; this mesh moves." << nl
             << "    allowed on a moving mesh: standard, none" << nl
-            << exit(FatalIOError);
+            << exit(FatalError);
     }
     tmp<surfaceScalarField> tcorr
     (

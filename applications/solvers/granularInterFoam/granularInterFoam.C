@@ -64,9 +64,8 @@ Description
 #include "outerIterationMonitor.H"
 #include "progressReport.H"
 #include "grainRheology.H"
-#include "faceViscosity.H"
 #include "ddtFluxCorrection.H"
-#include "viscousTransposeTerm.H"
+#include "viscousTransposeModel.H"
 #include "stopSignals.H"
 #include "IFstream.H"
 

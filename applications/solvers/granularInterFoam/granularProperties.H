@@ -14,9 +14,10 @@ Class
     Foam::granularProperties
 
 Description
-    The solver-level switches of granularInterFoam, read from
+    The physics switches of granularInterFoam, read from
     constant/granularProperties.  Every keyword is checked: an unknown or
-    misspelled entry is an error.
+    misspelled entry is an error, and the numerical entries of earlier
+    versions name their place in system/fvSchemes or fvSolution.
 
 Usage
     constant/granularProperties:
@@ -24,36 +25,6 @@ Usage
         // Optional: apply the component of g along this direction as an
         // explicit body force (periodic chute flows); see ghSplit.H
         bodyForceDirection (1 0 0);
-
-        // Optional: form of div(eta (grad U)^T): etaDifference (default),
-        // interFoam or none; see viscousTransposeTerm.H
-        viscousTranspose   etaDifference;
-
-        // Optional, for converged steps (PIMPLE nOuterCorrectors > 1):
-        // both-sides diffusion of the explicit transpose term with the
-        // coefficient c |eta_N - eta_P| per face; 0 (default) is off.
-        // See viscousTransposeTerm.H
-        transposeStabilisation 1;
-        // Optional: the faces of that diffusion: all (default) or bulk
-        // (only between grain-bulk cells, where the transpose term acts;
-        // not at the free surface); see viscousTransposeTerm.H
-        transposeStabilisationFaces all;
-        // Optional: interpolation of eta to the faces for div(eta grad U)
-        // and the transpose term: linear (default) or harmonic; see
-        // faceViscosity.H
-        faceViscosity      linear;
-        // Optional: the transpose traction on walls with one velocity
-        // (noSlip): cellGradient (default; the cell gradient extrapolated
-        // to the wall) or zero (its exact value); see viscousTransposeTerm.H
-        transposeAtWalls   cellGradient;
-        // Optional: the time-derivative correction of the face flux in
-        // pEqn.H: standard (default; OpenFOAM's fvc::ddtCorr, its limited
-        // coefficient makes the steady state depend on deltaT), full (the
-        // coefficient 1: the steady face flux's pressure smoothing free of
-        // deltaT; Euler only) or
-        // none (the face flux from HbyA alone, whose pressure smoothing
-        // scales with deltaT); see ddtFluxCorrection.H
-        ddtFluxCorrection  standard;
 
         // Optional: front/back wall friction (wallFrictionModel.H); none
         // if absent
@@ -84,7 +55,7 @@ SourceFiles
 
 #include "IOdictionary.H"
 #include "vector.H"
-#include "Enum.H"
+#include "Pair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -99,59 +70,9 @@ class granularProperties
 :
     public IOdictionary
 {
-public:
-
-    //- Forms of the explicit viscous transpose term
-    enum class transposeForm { etaDifference, interFoam, none };
-
-    //- Names of the forms
-    static const Enum<transposeForm> transposeFormNames;
-
-    //- Interpolations of the viscosity to the faces
-    enum class faceInterpolation { linear, harmonic };
-
-    //- Names of the interpolations
-    static const Enum<faceInterpolation> faceInterpolationNames;
-
-    //- Transpose traction on walls with one velocity
-    enum class wallTraction { cellGradient, zero };
-
-    //- Names of the wall tractions
-    static const Enum<wallTraction> wallTractionNames;
-
-    //- Faces of the both-sides diffusion of the transpose term
-    enum class stabilisationFaces { all, bulk };
-
-    //- Names of the face sets
-    static const Enum<stabilisationFaces> stabilisationFacesNames;
-
-    //- Time-derivative corrections of the face flux
-    enum class fluxCorrection { standard, full, none };
-
-    //- Names of the flux corrections
-    static const Enum<fluxCorrection> fluxCorrectionNames;
-
 private:
 
     // Private Data
-
-        //- Form of div(eta (grad U)^T)
-        transposeForm viscousTranspose_;
-
-        //- Both-sides diffusion coefficient c of the transpose term
-        scalar transposeStabilisation_;
-
-        //- Faces of the both-sides diffusion
-        stabilisationFaces transposeStabilisationFaces_;
-
-        //- Interpolation of eta to the faces
-        faceInterpolation faceViscosity_;
-
-        //- Transpose traction on walls with one velocity
-        wallTraction transposeAtWalls_;
-
-        //- Time-derivative correction of the face flux
-        fluxCorrection ddtFluxCorrection_;
 
         //- Body-force direction given
         bool bodyForce_;
@@ -164,6 +85,9 @@ public:
 
     //- Keywords allowed in constant/granularProperties
     static const wordList keywords;
+
+    //- Numerical keywords of earlier versions and where they now live
+    static const List<Pair<word>> movedKeywords;
 
 
     // Constructors
@@ -181,33 +105,6 @@ public:
         const vector& bodyForceDirection() const
         {
             return bodyForceDirection_;
-        }
-
-        //- Form of the explicit viscous transpose term
-        transposeForm viscousTranspose() const { return viscousTranspose_; }
-
-        //- Interpolation of eta to the faces
-        faceInterpolation faceViscosity() const { return faceViscosity_; }
-
-        //- Transpose traction on walls with one velocity
-        wallTraction transposeAtWalls() const { return transposeAtWalls_; }
-
-        //- Time-derivative correction of the face flux
-        fluxCorrection ddtFluxCorrection() const
-        {
-            return ddtFluxCorrection_;
-        }
-
-        //- Both-sides diffusion coefficient c (0: off)
-        scalar transposeStabilisation() const
-        {
-            return transposeStabilisation_;
-        }
-
-        //- Faces of the both-sides diffusion
-        stabilisationFaces transposeStabilisationFaces() const
-        {
-            return transposeStabilisationFaces_;
         }
 };
 

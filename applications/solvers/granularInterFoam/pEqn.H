@@ -42,26 +42,26 @@ License
     surfaceScalarField phiHbyA("phiHbyA", fvc::flux(HbyA));
 
     // The old flux's departure from the interpolated velocity unless
-    // granularProperties ddtFluxCorrection is none (ddtFluxCorrection.H):
+    // fvSolution PIMPLE ddtFluxCorrection is none (ddtFluxCorrection.H):
     // standard (fvc::ddtCorr) weights it by 1 - |dphi|/|phi| and
     // rho rAtU/dt; full by 1 and rho rAU/dt, which takes deltaT out of
     // the steady face flux's pressure smoothing (docs/numerics.md
     // "2026-12-20")
-    switch (granularProps.ddtFluxCorrection())
+    switch (ddtFluxCorrection)
     {
-        case granularProperties::fluxCorrection::standard:
+        case ddtFluxCorrectionType::standard:
             phiHbyA += MRF.zeroFilter
             (
                 fvc::interpolate(rho*rAtU())*fvc::ddtCorr(U, phi, Uf)
             );
             break;
-        case granularProperties::fluxCorrection::full:
+        case ddtFluxCorrectionType::full:
             phiHbyA += MRF.zeroFilter
             (
-                fullDdtFluxCorrection(granularProps, rho, rAU(), U, phi, Uf)
+                fullDdtFluxCorrection(rho, rAU(), U, phi, Uf)
             );
             break;
-        case granularProperties::fluxCorrection::none:
+        case ddtFluxCorrectionType::none:
             break;
     }
 

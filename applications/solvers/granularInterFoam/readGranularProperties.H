@@ -12,4 +12,10 @@ License
 \*---------------------------------------------------------------------------*/
 Info<< "Reading granularProperties\n" << endl;
 granularProperties granularProps(mesh);
-checkDdtFluxCorrection(granularProps, mesh, "ddt(rho,U)");
+const ddtFluxCorrectionType ddtFluxCorrection
+(
+    readDdtFluxCorrection
+    (
+        mesh.solutionDict().subDict("PIMPLE"), mesh, "ddt(rho,U)"
+    )
+);

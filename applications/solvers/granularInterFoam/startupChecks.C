@@ -43,6 +43,28 @@ void checkEntry
 
 const range counts(range::closed(1, 1000));
 
+//- Keywords of fvSolution PIMPLE: OpenFOAM's pimpleControl and interFoam's,
+//  and granularInterFoam's ddtFluxCorrection (ddtFluxCorrection.H)
+const Foam::wordList pimpleKeywords
+({
+    "momentumPredictor", "nOuterCorrectors", "nCorrectors",
+    "nNonOrthogonalCorrectors", "consistent", "transonic", "SIMPLErho",
+    "turbOnFinalIterOnly", "frozenFlow", "solveFlow", "residualControl",
+    "outerCorrectorResidualControl", "pRefCell", "pRefValue", "pRefPoint",
+    "correctPhi", "checkMeshCourantNo", "moveMeshOuterCorrectors",
+    "maxCo", "rDeltaTSmoothingCoeff", "rDeltaTDampingCoeff",
+    "ddtFluxCorrection"
+});
+
+//- Keywords of fvSchemes: OpenFOAM's, and the viscous transpose term's
+//  model (viscousTransposeModel.H)
+const Foam::wordList schemesKeywords
+({
+    "ddtSchemes", "d2dt2Schemes", "gradSchemes", "divSchemes",
+    "laplacianSchemes", "interpolationSchemes", "snGradSchemes",
+    "fluxRequired", "wallDist", "select", "viscousTranspose"
+});
+
 //- constant/transportProperties, unregistered, so that the mixture's own
 //  copy is not disturbed
 IOobject transportPropertiesIO(const fvMesh& mesh)
@@ -163,6 +185,7 @@ void Foam::startupChecks::checkSolutionControls
     const dictionary& solution = mesh.solutionDict();
 
     const dictionary& pimple = solution.subDict("PIMPLE");
+    granularEntryChecks::checkKeywords(pimple, pimpleKeywords);
     checkEntry(pimple, "nOuterCorrectors", counts);
     checkEntry(pimple, "nCorrectors", counts);
     checkEntry(pimple, "nNonOrthogonalCorrectors", range::closed(0, 1000));
@@ -181,6 +204,8 @@ void Foam::startupChecks::checkSolutionControls
         checkEntry(solver, "relTol", range(0, true, 1, false));
         checkEntry(solver, "maxIter", range::ge(1));
     }
+
+    granularEntryChecks::checkKeywords(mesh.schemesDict(), schemesKeywords);
 }
 
 

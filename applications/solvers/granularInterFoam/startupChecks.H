@@ -31,12 +31,15 @@ Description
       (0, 1e+15] where present
 
     system/fvSolution:
-    - PIMPLE: nOuterCorrectors and nCorrectors in [1, 1000],
+    - PIMPLE: OpenFOAM's keywords and ddtFluxCorrection only (a misspelled
+      one is an error); nOuterCorrectors and nCorrectors in [1, 1000],
       nNonOrthogonalCorrectors in [0, 1000]
     - the alpha solver dictionary: nAlphaCorr, nAlphaSubCycles and
       nLimiterIter in [1, 1000], cAlpha in [0, 1e+15]
     - every solver dictionary: tolerance in [0, 1e+15], relTol in [0, 1),
       maxIter, if set, in [1, 1e+15]
+
+    system/fvSchemes: OpenFOAM's keywords and viscousTranspose only
 
     constant/transportProperties (OpenFOAM's mixture reads these with no
     range; the grain viscosity models check their own coefficients):
@@ -109,7 +112,8 @@ public:
     //  step is set
     static void checkFirstStep(const Time& runTime);
 
-    //- PIMPLE, alpha and linear-solver controls in system/fvSolution
+    //- PIMPLE, alpha and linear-solver controls in system/fvSolution;
+    //  the keywords of system/fvSchemes
     static void checkSolutionControls(const fvMesh& mesh, const word& alphaName);
 
     //- The initial phase fraction alpha.<phase 1> is finite and in
