@@ -34,7 +34,7 @@ from conftest import MEDIUM
 from foamcase import block_box, read_internal_scalar, read_internal_vector
 from foamcase import run, write_dict
 from silofoam import walls
-from solvercase import control, fill_fields, write_common
+from solvercase import control, fill_fields, schemes, write_common
 from verification.test_bagnold import latest_time
 
 WIDTH, HEIGHT, FILL = 10.0, 30.0, 20.0
