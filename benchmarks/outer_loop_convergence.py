@@ -5,14 +5,16 @@ The two-orifice silo of the tutorials (W = 9.375 d, L = 18.75 d, medium
 friction) at a preset's mesh and steps, run by ``silofoam.sweep dip`` with
 one element of the outer loop changed per variant: the number of outer
 iterations, the grain viscosity's relaxation between them (fvSolution
-relaxationFactors/fields nu1) and the form of the eta_max cap (muI
-etaMaxCap min or harmonic).  For each variant the table gives, over the
+relaxationFactors/fields nu1), the form of the eta_max cap (muI
+etaMaxCap min, harmonic or smooth) and outer iterations to a tolerance
+(PIMPLE residualControl U and nu1 with norm cellMean).  For each variant the table gives, over the
 steps in the window [--from, --end], what the last outer iteration of a
 step still changes: the median and the 90th percentile of the U initial
 residual, of the eta change (max |nu_k - nu_(k-1)| / max nu over the
 grain cells, outerIterationMonitor) and of the mean change per grain
 cell (|nu_k - nu_(k-1)| / max(nu_k, nu_(k-1))), the median of the
-largest change per cell, and the flow rate Q-hat over the
+largest change per cell, the mean outer iterations per step, the
+solver's wall time for the whole run, and the flow rate Q-hat over the
 same window with its fit error.  A loop that converges shows its last
 iteration's changes fall as the iterations rise; a loop that circles
 shows them flat.
@@ -22,7 +24,8 @@ shows them flat.
     benchmarks/outer_loop_convergence.py --smoke        # a few steps
 
 Writes benchmarks/results/outer_loop_convergence.md (not with --smoke)
-and prints the table.  Runs one case at a time (--jobs for more).
+and prints the table.  Runs one variant at a time (--jobs N: N at once;
+the wall times are then measured with N runs beside each other).
 """
 
 import argparse
@@ -32,6 +35,7 @@ import re
 import shutil
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -54,6 +58,18 @@ VARIANTS = [
                                "--eta-max-cap", "harmonic"]),
     ("16, etaMaxCap harmonic", ["--outer-iterations", "16",
                                 "--eta-max-cap", "harmonic"]),
+    ("8, etaMaxCap smooth", ["--outer-iterations", "8",
+                             "--eta-max-cap", "smooth"]),
+    ("16, etaMaxCap smooth", ["--outer-iterations", "16",
+                              "--eta-max-cap", "smooth"]),
+    ("to U 1e-5, eta 1e-4 (cellMean), up to 50",
+     ["--outer-iterations", "50", "--outer-tolerance", "1e-5", "1e-4"]),
+    ("to U 1e-5, eta 1e-4 (cellMean), up to 50, etaMaxCap smooth",
+     ["--outer-iterations", "50", "--outer-tolerance", "1e-5", "1e-4",
+      "--eta-max-cap", "smooth"]),
+    ("to U 1e-6, eta 1e-5 (cellMean), up to 50, etaMaxCap smooth",
+     ["--outer-iterations", "50", "--outer-tolerance", "1e-6", "1e-5",
+      "--eta-max-cap", "smooth"]),
 ]
 SMOKE_VARIANTS = [VARIANTS[0], VARIANTS[4]]
 
@@ -64,9 +80,9 @@ OUTER = re.compile(r"^Outer iterations: (\d+) of (\d+), residuals U (\S+), "
 
 
 def last_iterations(log, t_from):
-    """(U residual, eta change, mean and max change per grain cell) of
-    each step's last outer iteration at t >= t_from, from a
-    granularInterFoam log."""
+    """(U residual, eta change, mean and max change per grain cell,
+    outer iterations used) of each step's last outer iteration at
+    t >= t_from, from a granularInterFoam log."""
     text = open(log).read()
     times = [(m.start(), float(m.group(1))) for m in STEP.finditer(text)]
     out = []
@@ -74,8 +90,15 @@ def last_iterations(log, t_from):
         t = max((tt for pos, tt in times if pos < m.start()), default=None)
         if t is not None and t >= t_from - 1e-9:
             out.append((float(m.group(3)), float(m.group(5)),
-                        float(m.group(6)), float(m.group(7).rstrip(","))))
-    return np.array(out).reshape(-1, 4)
+                        float(m.group(6)), float(m.group(7).rstrip(",")),
+                        float(m.group(1))))
+    return np.array(out).reshape(-1, 5)
+
+
+def wall_time(log):
+    """The solver's last ExecutionTime (s) in a log."""
+    times = re.findall(r"(?m)^ExecutionTime = (\S+) s", open(log).read())
+    return float(times[-1]) if times else float("nan")
 
 
 def run_variant(label, options, a, top):
@@ -90,29 +113,32 @@ def run_variant(label, options, a, top):
         raise SystemExit("outer_loop_convergence: %s failed:\n%s%s"
                          % (label, r.stdout[-2000:], r.stderr[-2000:]))
     case = os.path.join(folder, "separation_18.75")
-    res = last_iterations(os.path.join(case, "log.granularInterFoam"),
-                          a.t_from)
+    log = os.path.join(case, "log.granularInterFoam")
+    res = last_iterations(log, a.t_from)
     q = json.load(open(os.path.join(case, "flowRate.json")))
     return dict(label=label, steps=len(res),
                 U=np.percentile(res[:, 0], [50, 90]).tolist(),
                 eta=np.percentile(res[:, 1], [50, 90]).tolist(),
                 cell_mean=np.percentile(res[:, 2], [50, 90]).tolist(),
                 cell_max=np.median(res[:, 3]),
+                iterations=float(np.mean(res[:, 4])), wall=wall_time(log),
                 Q=q["Q_hat"], Q_err=q["Q_hat_stderr"], steady=q["steady"])
 
 
 def table(rows, a):
     lines = ["| variant | steps | U residual, median / 90 %% | eta change, "
              "median / 90 %% | per-cell change, mean: median / 90 %% | "
-             "per-cell change, max: median | Q-hat (t = %g … %g) |"
-             % (a.t_from, a.end), "|---|---|---|---|---|---|---|"]
+             "per-cell change, max: median | iterations per step, mean | "
+             "solver wall time, s | Q-hat (t = %g … %g) |"
+             % (a.t_from, a.end), "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append("| %s | %d | %.2g / %.2g | %.3g / %.3g | %.3g / %.3g | "
-                     "%.3g | %.2f ± %.2f%s |"
+                     "%.3g | %.1f | %.0f | %.2f ± %.2f%s |"
                      % (r["label"], r["steps"], r["U"][0], r["U"][1],
                         r["eta"][0], r["eta"][1], r["cell_mean"][0],
-                        r["cell_mean"][1], r["cell_max"], r["Q"],
-                        r["Q_err"], "" if r["steady"] else " †"))
+                        r["cell_mean"][1], r["cell_max"], r["iterations"],
+                        r["wall"], r["Q"], r["Q_err"],
+                        "" if r["steady"] else " †"))
     return "\n".join(lines)
 
 
@@ -122,6 +148,8 @@ def main(argv=None):
     ap.add_argument("--end", type=float, default=8.0)
     ap.add_argument("--from", dest="t_from", type=float, default=4.0)
     ap.add_argument("--smoke", action="store_true")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="variants run at once")
     a = ap.parse_args(argv)
     variants = VARIANTS
     if a.smoke:
@@ -130,7 +158,9 @@ def main(argv=None):
                        + ("_smoke" if a.smoke else ""))
     if a.smoke:
         shutil.rmtree(top, ignore_errors=True)
-    rows = [run_variant(label, opts, a, top) for label, opts in variants]
+    with ThreadPoolExecutor(max_workers=max(a.jobs, 1)) as pool:
+        rows = list(pool.map(lambda v: run_variant(v[0], v[1], a, top),
+                             variants))
     text = table(rows, a)
     print(text)
     if not a.smoke:

@@ -245,6 +245,8 @@ def make_case(case, tutorial, key, value, args):
         # iterate (docs/numerics.md "2026-12-20"): no equation relaxation
         set_relaxation(fv, viscosity_relaxation(fv) if eta is None else eta,
                        equations=args.coulomb_wall is None)
+    if getattr(args, "outer_tolerance", None) is not None:
+        set_outer_tolerance(fv, *args.outer_tolerance)
     if args.flowing_start is not None:
         # the swept model files, switched on at t = T by case_script
         swept = os.path.join(case, "constant", "swept")
@@ -295,6 +297,27 @@ def set_relaxation(path, eta, equations=True):
         "\nrelaxationFactors\n{\n" + body + "}\n" if body else "") + tail
     with open(path, "w") as f:
         f.write(s)
+
+
+def set_outer_tolerance(path, u_tol, eta_tol):
+    """fvSolution PIMPLE residualControl: U's initial residual below u_tol
+    and the grain viscosity's mean change per grain cell (nu1, norm
+    cellMean, outerIterationMonitor) below eta_tol end a step's outer
+    iterations."""
+    with open(path) as f:
+        s = f.read()
+    if re.search(r"(?m)^\s*residualControl\b", s):
+        raise RuntimeError("%s: residualControl already set" % path)
+    block = ("    residualControl\n    {\n"
+             "        U   { tolerance %r; relTol 0; }\n"
+             "        nu1 { tolerance %r; relTol 0; norm cellMean; }\n"
+             "    }\n" % (u_tol, eta_tol))
+    s2, n = re.subn(r"(?ms)^(PIMPLE\s*\{.*?)^\}", lambda m: m.group(1)
+                    + block + "}", s, count=1)
+    if n != 1:
+        raise RuntimeError("%s: no PIMPLE block" % path)
+    with open(path, "w") as f:
+        f.write(s2)
 
 
 def _drop_block(path, name):
@@ -437,7 +460,7 @@ def main(argv=None):
     ap.add_argument("--friction", choices=sorted(FRICTION),
                     default="medium")
     ap.add_argument("--eta-max", type=float, default=None)
-    ap.add_argument("--eta-max-cap", choices=("min", "harmonic"),
+    ap.add_argument("--eta-max-cap", choices=("min", "harmonic", "smooth"),
                     default=None, help="muI etaMaxCap: how eta is capped "
                     "at etaMax (default: the tutorial's; harmonic for the "
                     "conical hopper, min elsewhere)")
@@ -475,6 +498,12 @@ def main(argv=None):
                     help="the face flux's time-derivative correction "
                     "instead of the scheme's (siloDict ddtFluxCorrection; "
                     "a conical hopper's is full)")
+    ap.add_argument("--outer-tolerance", type=float, nargs=2, default=None,
+                    metavar=("U_TOL", "ETA_TOL"),
+                    help="outer iterations to a tolerance: fvSolution PIMPLE "
+                    "residualControl U (initial residual) U_TOL and nu1 "
+                    "(the grain viscosity's change, norm cellMean) ETA_TOL, "
+                    "up to --outer-iterations per step")
     ap.add_argument("--eta-relaxation", type=float, default=None,
                     metavar="W", help="the grain viscosity relaxed between "
                     "outer iterations by W (fvSolution relaxationFactors "
@@ -556,6 +585,14 @@ def main(argv=None):
                      "viscousLimit (one PISO iteration per step); use a "
                      "courant or converged preset" % a.preset)
         name += "_outer%d" % a.outer_iterations
+    if a.outer_tolerance is not None:
+        if a.outer_iterations is None:
+            ap.error("--outer-tolerance needs --outer-iterations (the most "
+                     "per step)")
+        if not all(0 < t < 1 for t in a.outer_tolerance):
+            ap.error("--outer-tolerance %g %g: each must lie in (0, 1)"
+                     % tuple(a.outer_tolerance))
+        name += "_tol%g_%g" % tuple(a.outer_tolerance)
     if a.max_delta_t is not None:
         largest = PRESETS[a.preset].get("maxDeltaT")
         if PRESETS[a.preset]["scheme"] == "viscousLimit":

@@ -246,6 +246,13 @@ PIMPLE_CASES = [
      ["fvSolution", "ddtFluxCorrection", "off", "standard", "full", "none"]),
     ("misspelled_pimple_entry", {"ddtFluxCorection": "none"},
      ["fvSolution", "Unknown entry 'ddtFluxCorection'"]),
+    ("bad_eta_change_norm", {"nOuterCorrectors": 4, "residualControl": {
+        "nu1": {"tolerance": 1e-3, "relTol": 0, "norm": "mean"}}},
+     ["residualControl.nu1", "norm", "mean", "max", "cellMean", "cellMax"]),
+    ("misspelled_eta_change_entry", {"nOuterCorrectors": 4,
+                                     "residualControl": {
+        "nu1": {"tolerance": 1e-3, "relTol": 0, "nrom": "cellMean"}}},
+     ["residualControl.nu1", "Unknown entry 'nrom'"]),
 ]
 
 

@@ -18,7 +18,7 @@ CASES = [
     ("nonlocalFluidity", dict(MEDIUM, A=0.5, ximax=10),
      ["Unknown entry 'ximax'"]),
     ("muI", dict(MEDIUM, etaMaxCap="harmonc"),
-     ["etaMaxCap", "harmonc", "min", "harmonic"]),
+     ["etaMaxCap", "harmonc", "min", "harmonic", "smooth"]),
 ]
 
 

@@ -112,11 +112,21 @@ def test_cap_is_continuous():
     assert reference_eta(gamma, p) == pytest.approx(mu * p / gamma)
 
 
-def test_harmonic_cap_matches_formula(case_dir):
-    """etaMaxCap harmonic: 1/eta = gammaDot/(mu p) + 1/etaMax, smooth in
-    gammaDot (docs/numerics.md "2026-12-20"); at the yield rate
-    mu p/etaMax it is half the cap, where min gives the cap itself."""
-    make_rheometer_case(case_dir, coeffs=dict(MEDIUM, etaMaxCap="harmonic"))
+#: The smooth caps: eta from |gammaDot|, mu p+ and etaMax
+SMOOTH_CAPS = {
+    "harmonic": lambda gamma, mup, em: mup / (gamma + mup / em),
+    "smooth": lambda gamma, mup, em: mup / math.hypot(gamma, mup / em),
+}
+
+
+@pytest.mark.parametrize("cap", sorted(SMOOTH_CAPS))
+def test_smooth_cap_matches_formula(case_dir, cap):
+    """etaMaxCap harmonic: 1/eta = gammaDot/(mu p) + 1/etaMax; smooth (the
+    Bercovier-Engelman form): eta = mu p/sqrt(gammaDot^2 + (mu p/etaMax)^2).
+    Both are smooth in gammaDot (docs/numerics.md "2026-12-20"); at the
+    yield rate mu p/etaMax they give 1/2 and 1/sqrt(2) of the cap, where
+    min gives the cap itself."""
+    make_rheometer_case(case_dir, coeffs=dict(MEDIUM, etaMaxCap=cap))
     _, out = run("granularRheometer", case_dir, log="log.rheometer")
     rows = parse_rheometer(out)
     assert len(rows) == len(POINTS)
@@ -128,20 +138,22 @@ def test_harmonic_cap_matches_formula(case_dir):
         c = MEDIUM
         I = gamma * c["d"] / math.sqrt(p / RHO)
         mu = c["mu_s"] + c["dmu"] * I / (c["I0"] + I)
-        ref = mu * p / (gamma + mu * p / c["etaMax"])
+        ref = SMOOTH_CAPS[cap](gamma, mu * p, c["etaMax"])
         assert abs(eta - ref) <= 1e-10 * ref, (gamma, p, eta, ref)
         assert eta <= reference_eta(gamma, p) * (1 + 1e-12)
         below_min += eta < 0.99 * reference_eta(gamma, p)
     assert below_min >= 2       # the two caps differ where it matters
 
 
-def test_harmonic_cap_of_nonlocal_fluidity(case_dir):
-    """nonlocalFluidity honours etaMaxCap harmonic: in uniform simple shear
-    g = g_loc = |gammaDot|/mu(I), so eta = p/(g + p/etaMax) equals the
-    local harmonic formula (1e-9: the g solve's tolerance)."""
+@pytest.mark.parametrize("cap", sorted(SMOOTH_CAPS))
+def test_smooth_cap_of_nonlocal_fluidity(case_dir, cap):
+    """nonlocalFluidity honours etaMaxCap harmonic and smooth: in uniform
+    simple shear g = g_loc = |gammaDot|/mu(I), so eta = p/(g + p/etaMax)
+    (harmonic) or p/sqrt(g^2 + (p/etaMax)^2) (smooth) equals the local
+    formula (1e-9: the g solve's tolerance)."""
     from foamcase import write_dict
     make_rheometer_case(case_dir, coeffs=dict(MEDIUM, A=0.5, xiMax=10,
-                                              etaMaxCap="harmonic"),
+                                              etaMaxCap=cap),
                         model="nonlocalFluidity")
     write_dict(os.path.join(case_dir, "system", "fvSolution"), {
         "solvers": {'"fluidity.*"': {
@@ -157,5 +169,5 @@ def test_harmonic_cap_of_nonlocal_fluidity(case_dir):
             continue
         I = gamma * c["d"] / math.sqrt(p / RHO)
         mu = c["mu_s"] + c["dmu"] * I / (c["I0"] + I)
-        ref = mu * p / (gamma + mu * p / c["etaMax"])
+        ref = SMOOTH_CAPS[cap](gamma, mu * p, c["etaMax"])
         assert abs(eta - ref) <= 1e-9 * ref, (gamma, p, eta, ref)

@@ -252,7 +252,7 @@ def test_eta_max_cap_option(tmp_path):
     assert open(path).read().count("etaMaxCap") == 1
     assert read(path)["grains"]["muICoeffs"]["etaMaxCap"] == "min"
     with pytest.raises(SystemExit):
-        sweep.main(["hopper", "--eta-max-cap", "smooth", "--emit-slurm",
+        sweep.main(["hopper", "--eta-max-cap", "smoothed", "--emit-slurm",
                     "--dir", str(tmp_path / "bad")])
 
 
@@ -347,6 +347,29 @@ def test_coulomb_wall_option(tmp_path):
     with pytest.raises(SystemExit):
         sweep.main(["hopper", "--coulomb-wall", "0", "--dir",
                     str(tmp_path / "bad"), "--emit-slurm"])
+
+
+def test_outer_tolerance_option(tmp_path):
+    """--outer-tolerance U_TOL ETA_TOL: PIMPLE residualControl U and nu1
+    (norm cellMean) inside the case's PIMPLE, once, and a folder suffix;
+    it needs --outer-iterations and tolerances in (0, 1)."""
+    top = str(tmp_path / "dip")
+    assert sweep.main(["dip", "--values", "18.75", "--preset", "fast",
+                       "--outer-iterations", "50", "--outer-tolerance",
+                       "1e-5", "1e-4", "--emit-slurm", "--dir", top]) == 0
+    case = os.path.join(top, "separation_18.75")
+    pimple = read(os.path.join(case, "system", "fvSolution"))["PIMPLE"]
+    assert pimple["residualControl"] == {
+        "U": {"tolerance": 1e-5, "relTol": 0},
+        "nu1": {"tolerance": 1e-4, "relTol": 0, "norm": "cellMean"}}
+    assert pimple["nOuterCorrectors"] == 50
+    assert "--job-name=dip_medium_outer50_tol1e-05_0.0001" in open(
+        os.path.join(top, "slurm.sh")).read()
+    for bad in (["--outer-tolerance", "1e-5", "1e-4"],
+                ["--outer-iterations", "8", "--outer-tolerance", "0", "1e-4"]):
+        with pytest.raises(SystemExit):
+            sweep.main(["dip", "--preset", "fast", "--emit-slurm", "--dir",
+                        str(tmp_path / "bad")] + bad)
 
 
 def test_ddt_flux_correction_option(tmp_path, capsys):

@@ -77,6 +77,36 @@ def test_column_at_rest_converged_steps(case_dir, stabilisation, face, flux,
     assert len(halvings) <= 1, halvings
 
 
+def test_outer_iterations_stop_on_the_mean_change(case_dir):
+    """residualControl nu1 with norm cellMean: a step's outer iterations
+    stop once p_rgh's initial residual and the mean change of the grain
+    viscosity per grain cell are below their tolerances, so every step
+    that stopped before its limit logs a mean change (and a p_rgh
+    residual) within them; the column from rest settles in fewer
+    iterations than the limit.  The logged values are those of the
+    step's last iteration, which PIMPLE runs after the criteria held:
+    the first step from rest, where that iteration caps every grain
+    cell for the first time, is left out.  (U's normalised residual
+    stays at round-off level in a column at rest: not a criterion
+    here.)"""
+    tol_p, tol_eta, limit = 1e-4, 1e-4, 12
+    pimple = dict(CONVERGED, nOuterCorrectors=limit, residualControl={
+        "p_rgh": {"tolerance": tol_p, "relTol": 0},
+        "nu1": {"tolerance": tol_eta, "relTol": 0, "norm": "cellMean"}})
+    make_column(case_dir, pimple_extra=pimple, end=2)
+    _, log = run("granularInterFoam", case_dir, log="log.granularInterFoam")
+    assert "in the norm cellMean, is its residual" in log
+    lines = re.findall(r"(?m)^Outer iterations: (\d+) of %d, residuals U "
+                       r"\S+, p_rgh (\S+), eta change \S+ \(per grain "
+                       r"cell: mean (\S+), max \S+\)" % limit, log)
+    assert lines
+    early = [(float(p), float(m)) for n, p, m in lines[1:]
+             if int(n) < limit]
+    assert len(early) >= len(lines) // 2, lines[-5:]
+    for p, mean in early:
+        assert p <= tol_p and mean <= tol_eta, (p, mean)
+
+
 def test_unconverged_step_halves_the_next(case_dir):
     """Criteria that no step can meet: each step halves the next, and after
     10 such steps in a row the run stops with the residuals named."""

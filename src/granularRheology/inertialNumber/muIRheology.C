@@ -16,6 +16,14 @@ License
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
+const Foam::Enum<Foam::muIRheology::capForm>
+Foam::muIRheology::capFormNames
+({
+    { capForm::min, "min" },
+    { capForm::harmonic, "harmonic" },
+    { capForm::smooth, "smooth" },
+});
+
 const Foam::wordList Foam::muIRheology::keywords
 ({
     "mu_s", "dmu", "I0", "d", "etaMax", "etaMaxCap"
@@ -90,7 +98,7 @@ Foam::tmp<Foam::volScalarField> pointwise
 Foam::muIRheology::muIRheology(const dictionary& coeffs, scalar rho)
 :
     muS_(0), dMu_(0), I0_(1), d_(1), rho_(1), etaMax_(1),
-    harmonicCap_(false)
+    cap_(capForm::min)
 {
     read(coeffs, rho);
 }
@@ -107,11 +115,10 @@ void Foam::muIRheology::read(const dictionary& coeffs, scalar rho)
     I0_ = readScalar(coeffs, "I0", range::gt(0));
     d_ = readScalar(coeffs, "d", range::gt(0));
     etaMax_ = readScalar(coeffs, "etaMax", range::gt(0));
-    harmonicCap_ =
-    (
-        readOptionalWord(coeffs, "etaMaxCap", {"min", "harmonic"}, "min")
-     == "harmonic"
-    );
+    cap_ = capFormNames
+    [
+        readOptionalWord(coeffs, "etaMaxCap", capFormNames.names(), "min")
+    ];
 
     if (!granularEntryChecks::range::gt(0).contains(rho))
     {

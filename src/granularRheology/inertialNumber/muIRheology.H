@@ -26,9 +26,14 @@ Description
         eta      = mu(I) p+/|gammaDot|                              (paper 6)
         eta*     = min(eta, etaMax)            (etaMaxCap min, default)
         1/eta*   = 1/eta + 1/etaMax            (etaMaxCap harmonic)
+        eta*     = mu p+/sqrt(|gammaDot|^2 + (mu p+/etaMax)^2)
+                                               (etaMaxCap smooth)
 
-    The harmonic cap is smooth in |gammaDot|.  On the conical hopper the
-    kink of min makes the flow rate jump with the outer iterations'
+    The harmonic and smooth caps are smooth in |gammaDot| (smooth: the
+    Bercovier-Engelman regularisation, with the regularising rate
+    mu p+/etaMax at which min switches; it lies between min and harmonic:
+    eta* = etaMax/sqrt(2) at that rate, against etaMax and etaMax/2).
+    On the conical hopper the kink of min makes the flow rate jump with the outer iterations'
     count (by 58 % between 4 and 8 at 16 orifice cells); with harmonic 8
     and 16 iterations agree within 0.01 % there and 4 % at 40 cells
     (docs/numerics.md "2026-12-20").  It lowers the stress below the
@@ -44,7 +49,8 @@ Description
 
     eta* is evaluated as  mu p+ / max(|gammaDot|, mu p+/etaMax + VSMALL),
     which equals min(mu p+/|gammaDot|, etaMax) to round-off and is finite
-    everywhere (harmonic: mu p+ / (|gammaDot| + mu p+/etaMax + VSMALL)).
+    everywhere (harmonic: mu p+ / (|gammaDot| + mu p+/etaMax + VSMALL);
+    smooth: mu p+ / (hypot(|gammaDot|, mu p+/etaMax) + VSMALL)).
 
     Units: every coefficient is in the case's own consistent units.  In
     siloFoam's non-dimensional tutorials d = g = rho = 1, so etaMax is in
@@ -59,7 +65,7 @@ Usage
         I0      0.6;      // inertial number scale     (0, 1e+15]
         d       1;        // grain diameter            (0, 1e+15]
         etaMax  1800;     // viscosity cap             (0, 1e+15]
-        etaMaxCap min;    // optional: min (default) or harmonic
+        etaMaxCap min;    // optional: min (default), harmonic or smooth
     \endverbatim
     The grain density rho is the phase's own 'rho' entry.
 
@@ -73,6 +79,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "granularEntryChecks.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -85,6 +92,17 @@ namespace Foam
 
 class muIRheology
 {
+public:
+
+    //- Forms of the etaMax cap
+    enum class capForm { min, harmonic, smooth };
+
+    //- Names of the forms (etaMaxCap)
+    static const Enum<capForm> capFormNames;
+
+
+private:
+
     // Private Data
 
         //- Static friction coefficient
@@ -105,8 +123,8 @@ class muIRheology
         //- Viscosity cap (dynamic viscosity)
         scalar etaMax_;
 
-        //- The cap is harmonic (1/eta* = 1/eta + 1/etaMax), not min
-        bool harmonicCap_;
+        //- The form of the cap
+        capForm cap_;
 
 
 public:
@@ -134,7 +152,7 @@ public:
             scalar d() const { return d_; }
             scalar rho() const { return rho_; }
             scalar etaMax() const { return etaMax_; }
-            bool harmonicCap() const { return harmonicCap_; }
+            capForm cap() const { return cap_; }
 
 
         // Point kernels (inline; used for every cell and face)
@@ -225,11 +243,15 @@ inline scalar muIRheology::mu(scalar I) const
 inline scalar muIRheology::eta(scalar gammaDot, scalar p) const
 {
     const scalar muPplus = mu(I(gammaDot, p))*max(p, scalar(0));
-    if (harmonicCap_)
+    switch (cap_)
     {
-        return muPplus/(gammaDot + muPplus/etaMax_ + VSMALL);
+        case capForm::harmonic:
+            return muPplus/(gammaDot + muPplus/etaMax_ + VSMALL);
+        case capForm::smooth:
+            return muPplus/(::hypot(gammaDot, muPplus/etaMax_) + VSMALL);
+        default:
+            return muPplus/max(gammaDot, muPplus/etaMax_ + VSMALL);
     }
-    return muPplus/max(gammaDot, muPplus/etaMax_ + VSMALL);
 }
 
 

@@ -14,6 +14,17 @@ License
 #include "outerIterationMonitor.H"
 #include "SolverPerformance.H"
 #include "granularCompat.H"
+#include "granularEntryChecks.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::outerIterationMonitor::changeNorm>
+Foam::outerIterationMonitor::changeNormNames
+({
+    { changeNorm::max, "max" },
+    { changeNorm::cellMean, "cellMean" },
+    { changeNorm::cellMax, "cellMax" },
+});
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -50,6 +61,17 @@ Foam::scalar Foam::outerIterationMonitor::lastResidual
 }
 
 
+Foam::scalar Foam::outerIterationMonitor::change() const
+{
+    switch (norm_)
+    {
+        case changeNorm::cellMean: return cellChangeMean_;
+        case changeNorm::cellMax: return cellChangeMax_;
+        default: return etaChange_;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::outerIterationMonitor::outerIterationMonitor
@@ -64,6 +86,7 @@ Foam::outerIterationMonitor::outerIterationMonitor
     nu_(nu),
     active_(pimple.nCorrPIMPLE() > 1),
     maxIter_(pimple.nCorrPIMPLE()),
+    norm_(changeNorm::max),
     nuPrev_(),
     nIter_(0),
     etaChange_(0),
@@ -73,11 +96,29 @@ Foam::outerIterationMonitor::outerIterationMonitor
     failed_(false),
     nFailedInARow_(0)
 {
+    const dictionary& control =
+        pimple.dict().subOrEmptyDict("residualControl");
+    if (control.isDict(nu_.name()))
+    {
+        granularEntryChecks::checkKeywords
+        (
+            control.subDict(nu_.name()), {"tolerance", "relTol", "norm"}
+        );
+        norm_ = changeNormNames
+        [
+            granularEntryChecks::readOptionalWord
+            (
+                control.subDict(nu_.name()), "norm",
+                changeNormNames.names(), "max"
+            )
+        ];
+    }
     if (active_)
     {
         Info<< "outerIterationMonitor: up to " << maxIter_
             << " outer iterations per step; the change of " << nu_.name()
-            << " between them is its residual" << nl << endl;
+            << " between them, in the norm " << changeNormNames[norm_]
+            << ", is its residual" << nl << endl;
     }
 }
 
@@ -103,14 +144,14 @@ void Foam::outerIterationMonitor::recordViscosityChange()
 
     const scalarField& nu = nu_.primitiveField();
     const scalarField& a = alpha_.primitiveField();
-    scalar change = 0, scale = SMALL;
+    scalar dMax = 0, scale = SMALL;
     scalar cellSum = 0, cellMax = 0, nGrain = 0;
     forAll(nu, celli)
     {
         if (a[celli] > 0.5)
         {
             const scalar d = mag(nu[celli] - nuPrev_[celli]);
-            change = max(change, d);
+            dMax = max(dMax, d);
             scale = max(scale, nu[celli]);
             // relative to the larger of the two: in [0, 1], also where
             // one of them is 0 (grains at p <= 0)
@@ -121,19 +162,19 @@ void Foam::outerIterationMonitor::recordViscosityChange()
             nGrain += 1;
         }
     }
-    reduce(change, maxOp<scalar>());
+    reduce(dMax, maxOp<scalar>());
     reduce(scale, maxOp<scalar>());
     reduce(cellMax, maxOp<scalar>());
     reduce(cellSum, sumOp<scalar>());
     reduce(nGrain, sumOp<scalar>());
-    etaChange_ = change/scale;
+    etaChange_ = dMax/scale;
     cellChangeMean_ = cellSum/max(nGrain, scalar(1));
     cellChangeMax_ = cellMax;
 
     // The first outer iteration compares with the previous step's eta
     SolverPerformance<scalar> sp("outerIterationMonitor", nu_.name());
-    sp.initialResidual() = etaChange_;
-    sp.finalResidual() = etaChange_;
+    sp.initialResidual() = change();
+    sp.finalResidual() = change();
     granularCompat::setSolverPerformance(mesh_, nu_.name(), sp);
 }
 
@@ -157,7 +198,8 @@ bool Foam::outerIterationMonitor::endStep(const pimpleControl& pimple)
         if (!e.isDict()) continue;
         const scalar tol = e.dict().getOrDefault<scalar>("tolerance", 0);
         const word& field = e.keyword();
-        const scalar res = (field == nu_.name()) ? etaChange_ : lastResidual(field);
+        const scalar res =
+            (field == nu_.name()) ? change() : lastResidual(field);
         if (res > tol)
         {
             met = false;

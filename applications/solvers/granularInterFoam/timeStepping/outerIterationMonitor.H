@@ -19,9 +19,12 @@ Description
 
     Each outer iteration re-evaluates eta(p, gammaDot), the transpose term
     and the extensions.  The monitor measures the change of the grain
-    viscosity between outer iterations,
+    viscosity between outer iterations over the grain cells (alpha > 0.5)
+    in the norm that residualControl/nu1 'norm' names:
 
-        dEta = max over grain cells (alpha > 0.5) |nu_k - nu_(k-1)|/max(nu_k)
+        max (default)  max |nu_k - nu_(k-1)| / max(nu_k)
+        cellMean       mean of |nu_k - nu_(k-1)| / max(nu_k, nu_(k-1))
+        cellMax        max of |nu_k - nu_(k-1)| / max(nu_k, nu_(k-1))
 
     and registers it as the "initial residual" of the grain viscosity field
     (nu1), so that PIMPLE's own residualControl stops the iterations when
@@ -36,17 +39,17 @@ Description
             {
                 U       { tolerance 1e-3; relTol 0; }
                 p_rgh   { tolerance 1e-3; relTol 0; }
-                nu1     { tolerance 1e-2; relTol 0; }   // dEta above
+                nu1     { tolerance 1e-4; relTol 0; norm cellMean; }
             }
         }
     \endverbatim
 
     Every step ends with one line: the outer iterations used, the last
-    initial residuals of U and p_rgh and dEta, and the change per grain
-    cell, |nu_k - nu_(k-1)|/max(nu_k, nu_(k-1)), as its mean and max
-    (dEta weighs a
-    change by nu/max(nu), which in a silo is nu/etaMax: it understates
-    the flowing zone; the per-cell change does not).  A step that used the whole
+    initial residuals of U and p_rgh and the max-normalised eta change,
+    and the change per grain cell as its mean and max, whatever the norm
+    (the max norm weighs a change by nu/max(nu), which in a silo is
+    nu/etaMax: it understates the flowing zone; the per-cell change does
+    not).  A step that used the whole
     limit without meeting the criteria is reported, and the next step's
     deltaT is halved (granularInterFoam.C).  After maxFailures (10) such
     steps in a row the run stops with the residuals named: it never creeps
@@ -63,6 +66,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "pimpleControl.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -75,6 +79,17 @@ namespace Foam
 
 class outerIterationMonitor
 {
+public:
+
+    //- Norms of the viscosity change
+    enum class changeNorm { max, cellMean, cellMax };
+
+    //- Names of the norms (residualControl/nu1 norm)
+    static const Enum<changeNorm> changeNormNames;
+
+
+private:
+
     // Private Data
 
         const fvMesh& mesh_;
@@ -88,6 +103,9 @@ class outerIterationMonitor
 
         //- The limit of outer iterations per step
         label maxIter_;
+
+        //- The norm registered as nu1's residual
+        changeNorm norm_;
 
         //- Viscosity of the previous outer iteration
         scalarField nuPrev_;
@@ -118,6 +136,9 @@ class outerIterationMonitor
 
         //- The last initial residual of a field in this step (-1: none)
         scalar lastResidual(const word& fieldName) const;
+
+        //- The viscosity change in the chosen norm
+        scalar change() const;
 
 
 public:

@@ -275,7 +275,8 @@ void Foam::viscosityModels::nonlocalFluidity::nuFromFluidity
     const volScalarField& p
 )
 {
-    // eta* = p+/g, capped at etaMax as in mu(I) (etaMaxCap min or harmonic)
+    // eta* = p+/g, capped at etaMax as in mu(I) (etaMaxCap min, harmonic
+    // or smooth)
     const dimensionedScalar rho("rho", dimDensity, rheology_.rho());
     const dimensionedScalar pZero(p.dimensions(), Zero);
     const dimensionedScalar etaMax
@@ -285,13 +286,16 @@ void Foam::viscosityModels::nonlocalFluidity::nuFromFluidity
     const dimensionedScalar gSmall("gSmall", g_.dimensions(), VSMALL);
     const volScalarField pPlus(max(p, pZero));
 
-    if (rheology_.harmonicCap())
+    switch (rheology_.cap())
     {
-        nu_ = pPlus/(g_ + pPlus/etaMax + gSmall)/rho;
-    }
-    else
-    {
-        nu_ = pPlus/max(g_, pPlus/etaMax + gSmall)/rho;
+        case muIRheology::capForm::harmonic:
+            nu_ = pPlus/(g_ + pPlus/etaMax + gSmall)/rho;
+            break;
+        case muIRheology::capForm::smooth:
+            nu_ = pPlus/(sqrt(sqr(g_) + sqr(pPlus/etaMax)) + gSmall)/rho;
+            break;
+        default:
+            nu_ = pPlus/max(g_, pPlus/etaMax + gSmall)/rho;
     }
     nu_.correctBoundaryConditions();
 }
