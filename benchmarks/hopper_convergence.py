@@ -117,7 +117,7 @@ def _relaxed_levels():
 
 
 def _levels():
-    """The study's levels: sessions 17 and 18's grid series of each cap
+    """The study's levels: the grid series measured before 2026-12-20 of each cap
     and their checks, all without the time-derivative flux correction
     (none), and the 2026-12-20 series with the full one, silomesh's hopper
     default."""
@@ -387,7 +387,7 @@ def grid_lines(results, cap):
     if not grid:
         return []
     lines = ["## Q̂ against the cells across the orifice: %s, 8 outer "
-             "iterations, no flux correction (sessions 17 and 18)"
+             "iterations, no flux correction (before 2026-12-20)"
              % CAP_TITLE[cap], "",
              "| θ | " + " | ".join("n = %d" % n for n in grid)
              + " | last step | Q₀ (Richardson, n ≥ %d) | order p | finest "
@@ -614,7 +614,7 @@ def table(args=None):
              "Every later table ran 8 outer iterations (or the count "
              "given) without that relaxation, and where its mean η change "
              "is above 0.01 that loop circled instead of converging.", "",
-             "**Sessions 17 and 18's tables (every table after the "
+             "**The tables measured before 2026-12-20 (every table after the "
              "second) are not converged flow rates.** They were run without "
              "the time-derivative flux correction (`ddtFluxCorrection "
              "none`), whose face flux smooths the pressure by 1/A ≈ Δt/ρ: "

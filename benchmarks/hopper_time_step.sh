@@ -12,8 +12,8 @@
 #   benchmarks/hopper_time_step.sh --smoke   (to t = 0.5: does it run?)
 #
 # The tutorial (30 degrees, 16 cells across the orifice, harmonic cap)
-# with siloDict maxDeltaT DT (0 < DT <= 0.025) and sessions 18 to 20's
-# outer loop: 8 iterations, the viscosity not relaxed (the tutorial's own
+# with siloDict maxDeltaT DT (0 < DT <= 0.025) and the outer loop used until
+# 2026-12-21: 8 iterations, the viscosity not relaxed (the tutorial's own
 # loop since 2026-12-21: relaxEta0.3 outer32).
 # VARIANTs:
 #   norelax      fvSolution without relaxationFactors (no UEqn.relax)
@@ -38,7 +38,7 @@
 #                nu <- W nu(U, p) + (1 - W) nu_prev (fvSolution
 #                relaxationFactors fields nu1 W; e.g. relaxEta0.5)
 #   ddtCORR      ddtFluxCorrection CORR (none or standard) instead of the
-#                hopper's full (ddtnone: sessions 17 and 18)
+#                hopper's full (ddtnone: as before 2026-12-20)
 # Works in benchmarks/_work/NAME, t = 0 ... 16 from rest (HOPPER_END_TIME=T
 # in the environment: to T); prints the wall
 # time, Q_hat over t >= 8 (t >= endTime/2 for the smoke run) and the mean
@@ -68,7 +68,7 @@ grep -q "^ *maxDeltaT " system/siloDict \
     && { echo "$script: the tutorial sets maxDeltaT already" >&2; exit 1; }
 sed -i "s/^\(preset .*\)$/\1\nmaxDeltaT $dt;/" system/siloDict
 set_entry endTime "$tEnd" system/controlDict
-# sessions 18 to 20's outer loop, which the variants below change
+# the outer loop used until 2026-12-21, which the variants below change
 set_entry nOuterCorrectors 8 system/siloDict
 # fvSolution's viscosity relaxation W (1: none), by silofoam.sweep's rule
 relax_viscosity() {

@@ -164,7 +164,7 @@ GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
 #: use; their measured errors and wall times are in
 #: discretisation.MEASURED and tutorials/silo/README.md.  courant48 (the
 #: accurate of 2026-12-15: 48 cells, 4 outer iterations), converged8 and
-#: converged16 (the fast and accurate presets of sessions 7 to 9: the
+#: converged16 (the fast and accurate presets until 2026-12-15: the
 #: converged scheme at a fixed dt) and the viscous-limit presets stay
 #: selectable for comparison; the axisymmetric tutorials and their
 #: references use converged8.  With the paper's W = 9.375 d the uniform
@@ -1413,7 +1413,7 @@ HOPPER_SMOOTHING_CELLS = 32
 
 def hopper_warnings(case, geo):
     """What a conical hopper case should be told (docs/numerics.md "The
-    conical hopper", sessions 17 to 20): its eta cap and outer
+    conical hopper" and "2026-12-21"): its eta cap and outer
     iterations where they make the flow rate depend on the count, too few
     cells across the orifice for the flow rate to be the model's, and the
     flow rate's dependence on the time step and the cells."""

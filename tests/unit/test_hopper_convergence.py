@@ -145,7 +145,7 @@ def test_time_step_levels_and_table(tmp_path, monkeypatch):
 
 
 def test_flux_correction_levels_and_table(tmp_path, monkeypatch):
-    """Sessions 17 and 18's levels pass ddtFluxCorrection none (how they
+    """The levels measured before 2026-12-20 pass ddtFluxCorrection none (how they
     were measured), the 2026-12-20 pass full; the full table gives each
     angle at its (n, dt) levels with the change with the step and the
     cells."""

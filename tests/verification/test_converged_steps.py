@@ -185,8 +185,8 @@ def test_courant_scheme_reaches_the_dt_limit_on_the_coarse_silo():
     so that only the time stepping differs): 652 steps of up to 0.025
     (viscous number 1800 dt/dx^2 = 18, against 10 for the coarse preset)
     give Q_hat within 1 % of the viscous-limit scheme's dt -> 0 value
-    (measured 44.013, -0.08 %, in 67 s with another run beside, session
-    12; 43.997 with the 2026-12-18 scheme); mass balance 1e-6."""
+    (measured 44.013, -0.08 %, in 67 s with another run beside;
+    43.997 with the 2026-12-18 scheme); mass balance 1e-6."""
     from silocase import silo_case
     from silofoam import flowrate
     case = silo_case("test_converged_steps", "coarse_courant", cells=96,

@@ -5,7 +5,7 @@ docs/numerics.md "2026-12-20"; at 45 degrees the correction only halves
 the dependence, and with 32 cells, where the outer iterations do not
 converge, it changes nothing).
 
-Without the correction (ddtFluxCorrection none, sessions 17 and 18) the
+Without the correction (ddtFluxCorrection none, as before 2026-12-20) the
 face flux smooths the pressure by 1/A, about dt/rho where inertia
 dominates the momentum diagonal, and the 30-degree hopper's steady flow
 rate (D_s = 60 d, D = 9.375 d, 16 cells across the orifice, etaMaxCap
