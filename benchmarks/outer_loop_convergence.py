@@ -5,9 +5,14 @@ The two-orifice silo of the tutorials (W = 9.375 d, L = 18.75 d, medium
 friction) at a preset's mesh and steps, run by ``silofoam.sweep dip`` with
 one element of the outer loop changed per variant: the number of outer
 iterations, the grain viscosity's relaxation between them (fvSolution
-relaxationFactors/fields nu1), the form of the eta_max cap (muI
-etaMaxCap min, harmonic or smooth) and outer iterations to a tolerance
-(PIMPLE residualControl U and nu1 with norm cellMean).  For each variant the table gives, over the
+relaxationFactors/fields nu1) and the form of the eta_max cap (muI
+etaMaxCap min, harmonic or smooth).  Outer iterations to a tolerance
+(sweep --outer-tolerance) are not among them: from rest to t = 8 such a
+run does not finish in reasonable time (measured 2026-12-25: U 1e-5 and
+nu1 cellMean 1e-4 with up to 50 iterations reached t = 0.27 in 293 steps
+and 193 s, dt halved to 0.0015), so they are measured from the flowing
+state instead (docs/numerics.md "2026-12-25: a step solved to a
+tolerance").  For each variant the table gives, over the
 steps in the window [--from, --end], what the last outer iteration of a
 step still changes: the median and the 90th percentile of the U initial
 residual, of the eta change (max |nu_k - nu_(k-1)| / max nu over the
@@ -62,14 +67,6 @@ VARIANTS = [
                              "--eta-max-cap", "smooth"]),
     ("16, etaMaxCap smooth", ["--outer-iterations", "16",
                               "--eta-max-cap", "smooth"]),
-    ("to U 1e-5, eta 1e-4 (cellMean), up to 50",
-     ["--outer-iterations", "50", "--outer-tolerance", "1e-5", "1e-4"]),
-    ("to U 1e-5, eta 1e-4 (cellMean), up to 50, etaMaxCap smooth",
-     ["--outer-iterations", "50", "--outer-tolerance", "1e-5", "1e-4",
-      "--eta-max-cap", "smooth"]),
-    ("to U 1e-6, eta 1e-5 (cellMean), up to 50, etaMaxCap smooth",
-     ["--outer-iterations", "50", "--outer-tolerance", "1e-6", "1e-5",
-      "--eta-max-cap", "smooth"]),
 ]
 SMOKE_VARIANTS = [VARIANTS[0], VARIANTS[4]]
 
