@@ -43,6 +43,10 @@ SCRIPTS = sorted(f for f in os.listdir(BENCH)
 def test_every_benchmark_is_listed():
     assert SCRIPTS == sorted(EXPECT), \
         "benchmarks without a smoke check: %s" % (set(SCRIPTS) ^ set(EXPECT))
+    with open(os.path.join(BENCH, "README.md")) as f:
+        readme = f.read()
+    missing = [s for s in SCRIPTS if "`%s`" % s not in readme]
+    assert not missing, "benchmarks/README.md does not list %s" % missing
 
 
 def smoke(script):
