@@ -33,9 +33,13 @@ friction the tutorial's 140 d drains through a head-dependent transient
 that lasts beyond t = 40, where 70 d is steady from t ~ 10
 (docs/numerics.md "2026-12-21").
 --eta-max E: muICoeffs etaMax E (folder suffix _etaMax<E>).
---eta-max-cap min|harmonic: how muI caps eta at etaMax (muICoeffs
+--eta-max-cap min|harmonic|smooth: how muI caps eta at etaMax (muICoeffs
 etaMaxCap; folder suffix _cap<cap>); the conical hopper needs harmonic
 for a flow rate that does not depend on the outer iterations' count.
+--outer-tolerance U_TOL ETA_TOL: each step's outer iterations (up to
+--outer-iterations) stop on PIMPLE residualControl U U_TOL and nu1
+ETA_TOL with norm cellMean (folder suffix _tol<U_TOL>_<ETA_TOL>);
+docs/numerics.md "2026-12-25: a step solved to a tolerance".
 
 --eta-relaxation W: the grain viscosity relaxed between outer iterations
 by W (fvSolution relaxationFactors/fields nu1 W; W = 1: not relaxed;
