@@ -50,6 +50,9 @@ import sys
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "python"))
+from silofoam import case as silocase  # noqa: E402
+
 WORK = os.path.join(ROOT, "benchmarks", "_work", "accuracy_per_second")
 RESULTS = os.path.join(ROOT, "benchmarks", "results",
                        "accuracy_per_second.json")
@@ -61,8 +64,11 @@ SESSION = 13
 
 GRADED = "bulkCellSize 3.125;\nrefinementMargin 9.375;\nexpansionRatio 1.15;\n"
 
-#: name: (siloDict resolution lines, label); the scheme is the preset's, or
-#: the explicit 'scheme' entry (silomesh.SCHEMES)
+#: name: (siloDict resolution lines, label[, numerics]); the numerics are
+#: the preset's, or with explicit graded entries the scheme's
+#: (silofoam.case.set_scheme: viscousLimit unless numerics has 'scheme'),
+#: with numerics' other entries {file: {entry: value}} set over them
+COURANT, CONVERGED = {"scheme": "courant"}, {"scheme": "converged"}
 CONFIGS = {
     "coarse": ("preset coarse;\n", "uniform N = 96 (preset coarse)"),
     "standard": ("preset standard;\n", "uniform N = 128 (preset standard)"),
@@ -72,13 +78,12 @@ CONFIGS = {
     "graded16": ("preset graded16;\n", "graded n = 16, PISO (graded16)"),
     "converged8": ("preset converged8;\n",
                    "converged n = 8, dt 0.0125 (preset converged8)"),
-    "converged12": ("orificeCells 12;\n" + GRADED + "scheme converged;\n",
-                    "converged n = 12, dt 0.0125"),
+    "converged12": ("orificeCells 12;\n" + GRADED,
+                    "converged n = 12, dt 0.0125", CONVERGED),
     "converged16": ("preset converged16;\n",
                     "converged n = 16, dt 0.0075 (preset converged16)"),
     "fast": ("preset fast;\n", "courant n = 16 (preset fast)"),
-    "courant24": ("orificeCells 24;\n" + GRADED + "scheme courant;\n",
-                  "courant n = 24"),
+    "courant24": ("orificeCells 24;\n" + GRADED, "courant n = 24", COURANT),
     "courant32": ("preset courant32;\n", "courant n = 32 (preset courant32)"),
     "courant48": ("preset courant48;\n", "courant n = 48 (preset courant48)"),
     "accurate": ("preset accurate;\n",
@@ -94,28 +99,33 @@ for _n in (20, 30, 60):
 #: fixed outer-iteration count's?
 CONFIGS["accurate60_outer16"] = (
     CONFIGS["accurate60"][0], "courant n = 60, 16 outer iterations",
-    {"presetSolution": "nOuterCorrectors 16;\n"})
+    {"fvSolution": {"PIMPLE": {"nOuterCorrectors": 16}}})
 #: the uniform family's discretisation on graded meshes: the courant
-#: scheme with the linear face viscosity of the uniform presets (appended
-#: to presetSchemes after silomesh), at orifice resolutions no uniform
-#: mesh reaches (orifice-resolving meshes: why the two families' Q0 differ)
-LINEAR = {"presetSchemes":
-          "interpolationSchemes { interpolate(muEff) linear; }\n"}
+#: scheme with the linear face viscosity of the uniform presets, at
+#: orifice resolutions no uniform mesh reaches (orifice-resolving meshes:
+#: why the two families' Q0 differ)
+LINEAR = dict(COURANT, fvSchemes={"interpolationSchemes":
+                                  {"interpolate(muEff)": "linear"}})
 for _n in (16, 24, 32, 48):
     CONFIGS["linear%d" % _n] = (
-        "orificeCells %d;\n" % _n + GRADED + "scheme courant;\n",
+        "orificeCells %d;\n" % _n + GRADED,
         "linear face viscosity, courant n = %d" % _n, LINEAR)
 #: n = 32 at about the step that maxCo 0.5 sets at n = 48 (1259 steps
 #: against 652): the step's share of the 32 -> 48 increments
-DT32 = {"presetControls": "maxDeltaT       0.01;\n"}
+DT32 = {"controlDict": {"maxDeltaT": 0.01}}
 CONFIGS["linear32_dt0.01"] = (
     CONFIGS["linear32"][0], "linear face viscosity, courant n = 32, "
     "maxDeltaT 0.01", dict(LINEAR, **DT32))
 CONFIGS["courant32_dt0.01"] = ("preset courant32;\n",
                                "courant n = 32, maxDeltaT 0.01", DT32)
+def _numerics(name):
+    return CONFIGS[name][2] if len(CONFIGS[name]) > 2 else {}
+
+
 #: run by default: not fine (half an hour: --only fine) and not the
 #: studies above (--only linear16,...)
-DEFAULT = [k for k in CONFIGS if k != "fine" and len(CONFIGS[k]) == 2
+DEFAULT = [k for k in CONFIGS if k != "fine"
+           and not set(_numerics(k)) - {"scheme"}
            and not re.match(r"accurate\d", k)]
 SILOS = {2: "twoOrifice", 1: "singleOrifice"}
 
@@ -131,15 +141,25 @@ def sub_once(path, pattern, repl):
         f.write(new)
 
 
-def prepare(case, orifices, resolution, end):
+def prepare(case, orifices, resolution, numerics, end, uniform=False):
     """The tutorial with the given siloDict resolution lines (instead of
-    its preset), run to end and written there only."""
+    its preset) and numerics (CONFIGS; uniform: the mesh is cellsAcross),
+    run to end and written there only."""
     shutil.rmtree(case, ignore_errors=True)
     src = os.path.join(ROOT, "tutorials", "silo", SILOS[orifices])
     for d in ("system", "constant", "0.orig"):
         shutil.copytree(os.path.join(src, d), os.path.join(case, d))
+    preset = re.match(r"preset (\w+);", resolution)
+    if preset:
+        silocase.set_preset(case, preset.group(1))
+    else:
+        silocase.set_scheme(case, numerics.get("scheme", "viscousLimit"),
+                            uniform=uniform)
     sub_once(os.path.join(case, "system", "siloDict"), r"^preset\s+\w+;",
              resolution.rstrip("\n"))
+    for file, entries in numerics.items():
+        if file != "scheme":
+            silocase.set_entries(case, file, entries)
     ctrl = os.path.join(case, "system", "controlDict")
     sub_once(ctrl, r"^endTime\s+\S+;", "endTime %g;" % end)
     sub_once(ctrl, r"^writeInterval\s+\S+;", "writeInterval %g;" % end)
@@ -155,15 +175,10 @@ def run_logged(cmd, case, log):
 
 
 def run_case(case, orifices, name):
-    prepare(case, orifices, CONFIGS[name][0], END)
+    prepare(case, orifices, CONFIGS[name][0], _numerics(name), END)
     start = time.monotonic()
     run_logged([sys.executable, "-m", "silofoam.silomesh", "."], case,
          "log.silomesh")
-    # entries that differ from the preset's or scheme's: the last wins
-    for preset_file, text in (CONFIGS[name][2] if len(CONFIGS[name]) > 2
-                              else {}).items():
-        with open(os.path.join(case, "system", preset_file), "a") as f:
-            f.write(text)
     run_logged(["blockMesh"], case, "log.blockMesh")
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
     run_logged(["setFields"], case, "log.setFields")
@@ -322,8 +337,8 @@ def smoke():
     END, SKIP = 1.0, 0.5
     CONFIGS.clear()
     CONFIGS["graded4"] = ("orificeCells 4;\n" + GRADED, "graded n = 4, PISO")
-    CONFIGS["converged4"] = ("orificeCells 4;\n" + GRADED +
-                             "scheme converged;\n", "converged n = 4")
+    CONFIGS["converged4"] = ("orificeCells 4;\n" + GRADED,
+                             "converged n = 4", CONVERGED)
     DEFAULT[:] = ["graded4", "converged4"]
 
 
@@ -339,7 +354,6 @@ def main(argv=None):
                     help="one tiny case in benchmarks/_work (see above)")
     a = ap.parse_args(argv)
     a.orifices = [a.orifices] if a.orifices else [2, 1]
-    sys.path.insert(0, os.path.join(ROOT, "python"))
     if a.smoke:
         smoke()
         a.orifices = [2]

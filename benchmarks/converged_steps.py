@@ -41,6 +41,7 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 import numpy as np
 
 from accuracy_per_second import SESSION, prepare, run_logged  # the same steps
+from silofoam import presets  # noqa: E402 (accuracy_per_second's path)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORK = os.path.join(ROOT, "benchmarks", "_work", "converged_steps")
@@ -64,27 +65,20 @@ CONFIGS = {
 STANDARD = "viscous128_5"
 
 
-def _append(path, text):
-    with open(path, "a") as f:
-        f.write(text)
-
-
 def run_case(name):
     n, scheme, visc = CONFIGS[name]
     case = os.path.join(WORK, name)
-    prepare(case, 2, "cellsAcross %d;\nscheme %s;" % (n, scheme), END)
+    # the scheme's numerics with the linear face viscosity of the uniform
+    # presets and, where given, another viscous-number limit
+    numerics = {"scheme": scheme, "fvSchemes": {"interpolationSchemes": {
+        "interpolate(muEff)": "linear"}}}
+    if visc is not None:
+        numerics["controlDict"] = {"maxViscousNo": visc}
+    prepare(case, 2, "cellsAcross %d;" % n, numerics, END, uniform=True)
     start = time.monotonic()
     run_logged([sys.executable, "-m", "silofoam.silomesh", "."], case,
          "log.silomesh")
-    # after silomesh: the entries that differ from the scheme's own
-    if visc is not None:
-        _append(os.path.join(case, "system", "presetControls"),
-                "maxViscousNo    %g;\n" % visc)
-    _append(os.path.join(case, "system", "presetSchemes"),
-            "interpolationSchemes { interpolate(muEff) linear; }\n")
-    controls = dict(re.findall(r"(?m)^(maxCo|maxDeltaT)\s+(\S+);",
-                               open(os.path.join(case, "system",
-                                                 "presetControls")).read()))
+    controls = presets.case_numerics(case)["controlDict"]
     run_logged(["blockMesh"], case, "log.blockMesh")
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
     run_logged(["setFields"], case, "log.setFields")

@@ -41,33 +41,35 @@ script=hele_shaw_schemes.sh
 copy_silo "$name"
 grep -q "^preset " system/siloDict \
     || { echo "hele_shaw_schemes.sh: no preset in siloDict" >&2; exit 1; }
-sed -i "s/^preset .*/cellsAcross $N;\nscheme $scheme;/" system/siloDict
+sed -i "s/^preset .*/cellsAcross $N;/" system/siloDict
 set_entry endTime "$tEnd" system/controlDict
 if [ "$F" != 0 ]; then
     /usr/bin/python3 -c "from silofoam.sweep import _set_block
 _set_block('constant/granularProperties', 'wallFriction',
            'type HeleShaw; F $F;')"
 fi
-/usr/bin/python3 -m silofoam.silomesh . > log.silomesh
+set_numeric() { /usr/bin/python3 -m silofoam.case . --set "$@"; }
+set_numeric_scheme() { /usr/bin/python3 -m silofoam.case . --scheme "$1"; }
+set_numeric_scheme "$scheme"
 for v in "$@"; do
     case $v in
-    linear) set_entry "interpolate(muEff)" linear system/presetSchemes ;;
-    harmonic) set_entry "interpolate(muEff)" "grainHarmonic alpha.grains 0.99" \
-        system/presetSchemes ;;
-    ddtstd) set_entry ddtFluxCorrection standard system/presetSolution ;;
-    cellgrad) set_entry wallTraction cellGradient system/presetSchemes ;;
-    stab0) set_entry stabilisation 0 system/presetSchemes ;;
+    linear) set_numeric fvSchemes "interpolationSchemes/interpolate(muEff)" \
+        linear ;;
+    harmonic) set_numeric fvSchemes "interpolationSchemes/interpolate(muEff)" \
+        "grainHarmonic alpha.grains 0.99" ;;
+    ddtstd) set_numeric fvSolution PIMPLE/ddtFluxCorrection standard ;;
+    cellgrad) set_numeric fvSchemes viscousTranspose/wallTraction cellGradient ;;
+    stab0) set_numeric fvSchemes viscousTranspose/stabilisation 0 ;;
     piso)
-        set_entry nOuterCorrectors 1 system/presetSolution
-        set_entry nCorrectors 3 system/presetSolution
-        sed -i "/^consistent /d" system/presetSolution ;;
+        set_numeric fvSolution PIMPLE/nOuterCorrectors 1
+        set_numeric fvSolution PIMPLE/nCorrectors 3
+        set_numeric fvSolution PIMPLE/consistent no ;;
     outer4)
-        set_entry nOuterCorrectors 4 system/presetSolution
-        grep -q "^consistent " system/presetSolution \
-            || echo "consistent yes;" >> system/presetSolution
-        set_entry consistent yes system/presetSolution ;;
-    dt*) set_entry maxDeltaT "${v#dt}" system/presetControls ;;
+        set_numeric fvSolution PIMPLE/nOuterCorrectors 4
+        set_numeric fvSolution PIMPLE/consistent yes ;;
+    dt*) set_numeric controlDict maxDeltaT "${v#dt}" ;;
     *) echo "hele_shaw_schemes.sh: unknown variant $v" >&2; exit 2 ;;
     esac
 done
+/usr/bin/python3 -m silofoam.silomesh . > log.silomesh
 run_silo "$name ($scheme N = $N, F = $F${*:+, $*})" "$tEnd"

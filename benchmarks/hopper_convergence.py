@@ -60,7 +60,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "python"))
 sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
 from accuracy_study import first_order, richardson, well_posed  # noqa: E402
-from silofoam import sweep  # noqa: E402
+from silofoam import case as silocase, sweep  # noqa: E402
 from silofoam.silomesh import GRADED_PRESET  # noqa: E402
 
 WORK = os.path.join(ROOT, "run", "sweeps", "hopper_convergence")
@@ -222,10 +222,11 @@ FLAT_EXPANSION = 1.3
 def flat_mesh_entries(n):
     """siloDict's mesh entries of the flat-bottomed cylinder with n cells
     across the orifice: the presets' bulk cells and margin
-    (silomesh.GRADED_PRESET), FLAT_EXPANSION, the courant scheme.  Also
+    (silomesh.GRADED_PRESET) and FLAT_EXPANSION (with the courant
+    scheme's numerics, the case's includes).  Also
     benchmarks/hopper_time_step.sh's `flat`."""
     return ("orificeCells %d;\nbulkCellSize %r;\nrefinementMargin %r;\n"
-            "expansionRatio %r;\nscheme courant;"
+            "expansionRatio %r;"
             % (n, GRADED_PRESET["bulkCellSize"],
                GRADED_PRESET["refinementMargin"], FLAT_EXPANSION))
 
@@ -245,13 +246,15 @@ def make_flat(case, n, cap="min", dt=None, outer=8, factor=None):
         text, k = re.subn(r"(?m)^(%s\s+)[^;]+;" % key, r"\g<1>%s;" % value,
                           text)
         assert k == 1, key
-    text, k = re.subn(r"(?m)^preset\s+[^;]+;.*$",
-                      flat_mesh_entries(n) + "\nnOuterCorrectors %d;%s"
-                      % (outer, "" if dt in (None, DT) else
-                         "\nmaxDeltaT %r;" % dt), text)
+    text, k = re.subn(r"(?m)^preset\s+[^;]+;.*$", flat_mesh_entries(n), text)
     assert k == 1
     with open(path, "w") as f:
         f.write(text)
+    silocase.set_scheme(case, "courant")
+    silocase.set_entries(case, "fvSolution",
+                         {"PIMPLE": {"nOuterCorrectors": outer}})
+    if dt not in (None, DT):
+        silocase.set_entries(case, "controlDict", {"maxDeltaT": dt})
     sweep.set_eta_max_cap(os.path.join(case, "constant",
                                        "transportProperties"), cap)
     if factor is not None:

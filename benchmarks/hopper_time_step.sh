@@ -12,7 +12,7 @@
 #   benchmarks/hopper_time_step.sh --smoke   (to t = 0.5: does it run?)
 #
 # The tutorial (30 degrees, 16 cells across the orifice, harmonic cap)
-# with siloDict maxDeltaT DT (0 < DT <= 0.025) and the outer loop used until
+# with controlDict maxDeltaT DT (0 < DT <= 0.025) and the outer loop used until
 # 2026-12-21: 8 iterations, the viscosity not relaxed (the tutorial's own
 # loop since 2026-12-21: relaxEta0.3 outer32).
 # VARIANTs:
@@ -28,8 +28,8 @@
 #                preset's 16 (e.g. cells32)
 #   flat         the flat-bottomed cylinder of the same size instead of
 #                the cone (hopper_convergence.py's flat_mesh_entries:
-#                graded, scheme courant), with the hopper's numerics
-#                given in siloDict (ddtFluxCorrection full)
+#                graded, the courant scheme), with the hopper's numerics
+#                (etc/caseDicts/conicalHopper) kept
 #   relaxUF      every equation's relaxation factor F instead of 1 (e.g.
 #                relaxU0.5): the momentum diagonal A divided by F, so the
 #                1/A of the face flux's pressure smoothing times F, while
@@ -63,13 +63,12 @@ script=hopper_time_step.sh
 case="$root/benchmarks/_work/$name"
 rm -rf "$case"; mkdir -p "$(dirname "$case")"
 cp -r "$root/tutorials/silo/conicalHopper" "$case"; cd "$case"
-# the tutorial runs at the preset's step: add the entry after the preset
-grep -q "^ *maxDeltaT " system/siloDict \
-    && { echo "$script: the tutorial sets maxDeltaT already" >&2; exit 1; }
-sed -i "s/^\(preset .*\)$/\1\nmaxDeltaT $dt;/" system/siloDict
+set_numeric() { /usr/bin/python3 -m silofoam.case . --set "$@"; }
+# the tutorial runs at the preset's step: DT over it
+set_numeric controlDict maxDeltaT "$dt"
 set_entry endTime "$tEnd" system/controlDict
 # the outer loop used until 2026-12-21, which the variants below change
-set_entry nOuterCorrectors 8 system/siloDict
+set_numeric fvSolution PIMPLE/nOuterCorrectors 8
 # fvSolution's viscosity relaxation W (1: none), by silofoam.sweep's rule
 relax_viscosity() {
     /usr/bin/python3 -c "import sys; sys.path.insert(0, sys.argv[1])
@@ -84,8 +83,8 @@ for v in "$@"; do
     entries=$(/usr/bin/python3 -c "import sys; sys.path.insert(0, sys.argv[1])
 from hopper_convergence import flat_mesh_entries
 print(flat_mesh_entries(16).replace(chr(10), r'\n'))" "$root/benchmarks")
-    sed -i "s/^preset .*$/$entries\nddtFluxCorrection full;/" system/siloDict
-    grep -q "^scheme courant;" system/siloDict \
+    sed -i "s/^preset .*$/$entries/" system/siloDict
+    grep -q "^expansionRatio " system/siloDict \
         || { echo "$script: no preset entry to replace" >&2; exit 1; }
 done
 for v in "$@"; do
@@ -100,19 +99,18 @@ for v in "$@"; do
         fi ;;
     gmsh) set_entry hopperMesh gmsh system/siloDict ;;
     angle*) set_entry hopperHalfAngle "${v#angle}" system/siloDict ;;
-    outer*) set_entry nOuterCorrectors "${v#outer}" system/siloDict ;;
+    outer*) set_numeric fvSolution PIMPLE/nOuterCorrectors "${v#outer}" ;;
     etaMax*) set_entry etaMax "${v#etaMax}" constant/transportProperties ;;
     cap*) set_entry etaMaxCap "${v#cap}" constant/transportProperties ;;
     esac
 done
 /usr/bin/python3 -m silofoam.silomesh . --mesh > log.silomesh 2>&1 \
     || { tail -n 5 log.silomesh >&2; exit 1; }
-# files silomesh writes: after meshing
+# the rest of the numerics
 for v in "$@"; do
     case $v in
     gmsh|angle*|outer*|etaMax*|cap*|cells*|flat) ;;
-    ddt*)
-        set_entry ddtFluxCorrection "${v#ddt}" system/presetSolution ;;
+    ddt*) set_numeric fvSolution PIMPLE/ddtFluxCorrection "${v#ddt}" ;;
     relaxEta*) relax_viscosity "${v#relaxEta}" ;;
     relaxU*)
         grep -q '^ *"\.\*"  *1;' system/fvSolution \
@@ -135,17 +133,7 @@ EOF
                  exit 1; }
         sed -i "s/^\( *default  *\(Gauss linear \)\?\)corrected;/\1uncorrected;/" \
             system/fvSchemes ;;
-    notranspose)
-        /usr/bin/python3 - <<'EOF'
-import re
-p = "system/presetSchemes"
-s = open(p).read()
-s, n = re.subn(r"(?m)^viscousTranspose\s*\{[^{}]*\}",
-               "viscousTranspose\n{\n    type none;\n}", s)
-assert n == 1, "hopper_time_step.sh: no viscousTranspose in " + p
-open(p, "w").write(s)
-EOF
-        ;;
+    notranspose) set_numeric fvSchemes viscousTranspose/type none ;;
     *) echo "$script: unknown variant $v" >&2; exit 2 ;;
     esac
 done

@@ -42,7 +42,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "python"))
 
-from silofoam import flowrate  # noqa: E402
+from silofoam import case as silocase, flowrate  # noqa: E402
 from silofoam.foamfield import read_internal_scalar  # noqa: E402
 
 #: preset: (work folder, table, cells across the silo; None: graded)
@@ -77,8 +77,8 @@ WIDTH = lambda w: [("system/siloDict",  # noqa: E731
 WIDTH_CELLS = lambda n: lambda N: WIDTH(n * SILO_WIDTH / N)  # noqa: E731
 ETA = lambda e: [("constant/transportProperties",  # noqa: E731
                   r"(?m)^(\s+etaMax\s+)[^;]+;", r"\g<1>%r;" % e)]
-CONTROL = lambda k, v: [("system/presetControls",  # noqa: E731
-                         r"(?m)^%s\s+[^;]+;" % k, "%s %s;" % (k, v))]
+#: a controlDict entry over the preset's (silofoam.case.set_entries)
+CONTROL = lambda k, v: [("system/controlDict", None, {k: v})]  # noqa: E731
 FIXED_DT = lambda dt: [("system/controlDict",  # noqa: E731
                         r"(?m)^adjustTimeStep\s+yes;", "adjustTimeStep no;"),
                        ("system/controlDict", r"(?m)^deltaT\s+[^;]+;",
@@ -159,9 +159,12 @@ def prepare_case(name, preset, case, end=None):
         edits = edits(cells)
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", tutorial), case)
-    edit(case, "system/siloDict", r"(?m)^preset\s+\w+;",
-         "cellsAcross %d;" % cells if preset == "smoke"
-         else "preset %s;" % preset)
+    if preset == "smoke":
+        edit(case, "system/siloDict", r"(?m)^preset\s+\w+;",
+             "cellsAcross %d;" % cells)
+        silocase.set_scheme(case, "viscousLimit")
+    else:
+        silocase.set_preset(case, preset)
     edit(case, "system/controlDict", r"(?m)^endTime\s+[^;]+;",
          "endTime %r;" % end)
     edit(case, "system/controlDict", r"(?m)^writeFormat\s+\w+;",
@@ -173,7 +176,9 @@ def prepare_case(name, preset, case, end=None):
                    "silofoam.silomesh . > log.silomesh 2>&1" % (ROOT, case),
                    shell=True, executable="/bin/bash", check=True)
     for rel, pat, rep in edits:
-        if rel != "system/siloDict":
+        if rel != "system/siloDict" and pat is None:
+            silocase.set_entries(case, os.path.basename(rel), rep)
+        elif rel != "system/siloDict":
             edit(case, rel, pat, rep)
 
 

@@ -7,6 +7,7 @@ import shutil
 
 from conftest import ROOT, WORK
 from foamcase import run
+from silofoam import case as silofoam_case
 
 
 def edit(case, rel, pattern, repl):
@@ -26,8 +27,9 @@ def silo_case(group, name, tutorial="twoOrifice", cells=None, preset=None,
     """A fresh copy of a silo tutorial under tests/_work/group/name, meshed
     and filled (not run).
 
-    cells or preset: the resolution (scheme: the time stepping with
-    cells, silomesh.SCHEMES); control: controlDict entries to set;
+    cells or preset: the resolution (scheme: the numerics with cells,
+    silofoam.case.SCHEME_PRESETS; viscousLimit by default); control:
+    controlDict entries to set;
     friction: HeleShaw F; model: grain transportModel; transport:
     {coefficient: value} set in the coefficient dictionaries."""
     case = os.path.join(WORK, group, name)
@@ -35,14 +37,13 @@ def silo_case(group, name, tutorial="twoOrifice", cells=None, preset=None,
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", tutorial), case)
     if cells is not None:
         edit(case, "system/siloDict", r"(?m)^preset\s+\w+;",
-             "cellsAcross %d;" % cells
-             + ("\nscheme %s;" % scheme if scheme else ""))
+             "cellsAcross %d;" % cells)
+        silofoam_case.set_scheme(case, scheme or "viscousLimit",
+                                 uniform=True)
     elif preset is not None:
-        edit(case, "system/siloDict", r"(?m)^preset\s+\w+;",
-             "preset %s;" % preset)
-    for key, val in (control or {}).items():
-        edit(case, "system/controlDict", r"(?m)^%s\s+[^;]+;" % key,
-             "%s %s;" % (key, val))
+        silofoam_case.set_preset(case, preset)
+    if control:
+        silofoam_case.set_entries(case, "controlDict", control)
     if friction:
         edit(case, "constant/granularProperties",
              r"(?ms)^(wallFriction\s*\{\s*)type\s+none;",

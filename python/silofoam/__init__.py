@@ -4,5 +4,7 @@
 Modules
 -------
 foamdict   read OpenFOAM dictionaries (siloDict, granularProperties, ...)
-silomesh   silo geometry from system/siloDict -> blockMeshDict, setFieldsDict
+silomesh   silo geometry from system/siloDict -> the mesh dictionaries
+presets    the numerics presets (etc/caseDicts/presets) a case includes
+case       change a case's numerics: its preset or one entry
 """

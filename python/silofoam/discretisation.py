@@ -10,14 +10,15 @@ is uncertain (± below); the error is quoted against its central value.
 A case counts as a measured silo when its siloDict has the tutorial's
 geometry (150 x 150 d, fill 140 d, W = 9.375 d, and for two orifices
 L = 18.75 d), a preset, the base mu(I) at medium friction with
-etaMax 1800, and no extension; the preset's scheme (time stepping and
-face viscosity, silomesh.SCHEMES) as silomesh writes it, not overridden.
+etaMax 1800, and no extension; and the preset's numerics, which the case
+includes from etc/caseDicts/presets/<name>/, with no entry of them
+overridden (silofoam.presets).
 The numbers are the preset rows of docs/accuracy.md.
 """
 
 import os
 
-from . import silomesh
+from . import presets, silomesh
 from .foamdict import FoamDictError, read
 
 #: Grid limits (docs/accuracy.md, revised 2026-12-15 on 2026-12-15): the
@@ -80,6 +81,10 @@ def _why_not(case):
         silo = read(os.path.join(case, "system", "siloDict"))
     except (OSError, FoamDictError):
         return "no siloDict"
+    try:
+        silomesh.read_silo_dict(case, check_size=False)
+    except silomesh.GeometryError as err:
+        return str(err)
     if silo.get("geometry", "planar") != "planar":
         return "geometry %s" % silo["geometry"]
     for k, v in GEOMETRY.items():
@@ -91,9 +96,6 @@ def _why_not(case):
             silo.get("separation"), SEPARATION)
     if "orificeCells" in silo:
         return "orificeCells %s instead of the preset's" % silo["orificeCells"]
-    for key in ("nOuterCorrectors", "maxDeltaT", "ddtFluxCorrection"):
-        if key in silo:
-            return "%s %s instead of the preset's" % (key, silo[key])
     if (n, silo.get("preset")) not in MEASURED:
         return "no measured preset (preset %s, %s orifices)" % (
             silo.get("preset", "none: cellsAcross"), n)
@@ -112,47 +114,17 @@ def _why_not(case):
     for ext in ("wallFriction", "dilatancy"):
         if gp.get(ext, {}).get("type", "none") != "none":
             return "%s on" % ext
+    # the preset's numerics as its files give them: nothing overridden
     try:
-        solution = read(os.path.join(case, "system", "fvSolution"))
-        schemes = read(os.path.join(case, "system", "fvSchemes"))
-    except (OSError, FoamDictError) as err:
+        name = presets.check(case, silo["preset"])
+        changed = presets.changed(case, name)
+    except (OSError, presets.PresetError, FoamDictError) as err:
         return str(err)
-    pimple = solution.get("PIMPLE", {})
-    solvers = solution.get("solvers", {})
-    # the preset's scheme, as silomesh writes it: nothing overridden
-    preset = silomesh.PRESETS[silo["preset"]]
-    scheme = silomesh.SCHEMES[preset["scheme"]]
-    face = schemes.get("interpolationSchemes", {}).get(
-        "interpolate(muEff)",
-        schemes.get("interpolationSchemes", {}).get("default"))
-    if isinstance(face, list):
-        face = " ".join(str(v) for v in face)
-    if str(face) != scheme["faceViscosity"]:
-        return "interpolate(muEff) = %s, not the preset's %s" % (
-            face, scheme["faceViscosity"])
-    transpose = schemes.get("viscousTranspose", {})
-    for k, v in silomesh.transpose_entries(preset):
-        if str(transpose.get(k)) != str(v):
-            return "viscousTranspose %s = %s, not the preset's %s" % (
-                k, transpose.get(k), v)
-    for k, v in silomesh.solution_entries(preset):
-        if str(pimple.get(k, {"consistent": "no"}.get(k))) != str(v):
-            return "time stepping other than the preset's (PIMPLE %s = %s, " \
-                "not %s)" % (k, pimple.get(k), v)
-    for name, entries in silomesh.solver_settings(preset["scheme"]).items():
-        for k, v in entries.items():
-            got = solvers.get(name, {}).get(k)
-            if str(got) != str(v) and not _same_number(got, v):
-                return "momentum solver other than the preset's (solvers " \
-                    "%s %s = %s, not %s)" % (name, k, got, v)
+    if changed:
+        file, key, got, want = changed[0]
+        return "system/%s %s = %s, not the preset's %s" % (file, key, got,
+                                                           want)
     return None
-
-
-def _same_number(a, b):
-    try:
-        return float(a) == float(b)
-    except (TypeError, ValueError):
-        return False
 
 
 def measured_error(case):

@@ -6,9 +6,9 @@ with numbers, words and strings, ``( ... )`` lists, nested ``{ ... }``
 sub-dictionaries, ``//`` and ``/* */`` comments and the FoamFile header.
 A keyword-level ``$name;`` (merge the sub-dictionary ``name`` of an
 enclosing scope) is expanded, and ``#include "file"`` (relative to the
-including file, as OpenFOAM does) merges the file's entries where it
-stands.  A sub-dictionary given twice merges, as in OpenFOAM's default
-input mode; other macros and directives (``$var`` values, ``#calc``) are not
+including file, as OpenFOAM does, with $VAR expanded from the environment)
+merges the file's entries where it stands.  A sub-dictionary given twice
+merges, as in OpenFOAM's default input mode; other macros and directives (``$var`` values, ``#calc``) are not
 understood, and a file using them is refused with a clear error rather
 than misread.
 """
@@ -17,7 +17,7 @@ import copy
 import os
 import re
 
-__all__ = ["FoamDictError", "parse", "read"]
+__all__ = ["FoamDictError", "parse", "read", "strip_comments"]
 
 
 class FoamDictError(ValueError):
@@ -31,14 +31,14 @@ _TOKEN = re.compile(
     r'(?:\((?:[^\s{}();"]|\([^\s{}();"]*\))*\))?)|(?P<punct>[{}();]))')
 
 
-def _strip_comments(text):
+def strip_comments(text):
     text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
     return re.sub(r"//[^\n]*", " ", text)
 
 
 def _tokens(text):
     pos = 0
-    text = _strip_comments(text)
+    text = strip_comments(text)
     while True:
         m = _TOKEN.match(text, pos)
         if not m or m.end() == pos:
@@ -88,6 +88,24 @@ def _merge(out, key, value):
         out[key] = value
 
 
+#: the tree this package belongs to: $SILOFOAM_DIR where it is not set
+_TREE = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(
+    __file__)), "..", ".."))
+
+
+def _expand(name):
+    """An #include name with its $VAR and ${VAR} expanded from the
+    environment, as OpenFOAM does; an unset variable is an error."""
+    def var(m):
+        key = m.group(1) or m.group(2)
+        value = os.environ.get(key, _TREE if key == "SILOFOAM_DIR" else None)
+        if value is None:
+            raise FoamDictError("#include \"%s\": $%s is not set"
+                                % (name, key))
+        return value
+    return re.sub(r"\$(?:\{(\w+)\}|(\w+))", var, name)
+
+
 def _parse_dict(toks, top, parents=(), base=None):
     out = {}
     for key in toks:
@@ -116,7 +134,7 @@ def _parse_dict(toks, top, parents=(), base=None):
             if not name or not name.startswith('"') or base is None:
                 raise FoamDictError("#include needs a quoted file name "
                                     "(and a file to be relative to)")
-            path = os.path.join(base, name[1:-1])
+            path = os.path.join(base, _expand(name[1:-1]))
             try:
                 with open(path) as f:
                     inc = _parse_dict(iter(_tokens(f.read())), top=True,

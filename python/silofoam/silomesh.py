@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Silo geometry from ``system/siloDict``: writes blockMeshDict and setFieldsDict.
+"""Silo geometry from ``system/siloDict``: mesh dictionaries, setFieldsDict.
 
 Conventions (docs/units.md):
 
@@ -44,11 +44,12 @@ over the length a geometric growth by ``expansionRatio`` would take).
 gmshToFoam reads either, and extrudeMesh (``system/extrudeMeshDict``)
 rotates it into the same wedge, collapsing the axis edges into prisms.
 ``mesh_commands`` lists the utilities.
-silomesh writes the exact wall traction (viscousTranspose
-``wallTraction zero``; without it the converged scheme diverges at the
-cone wall) to presetSchemes and ``ddtFluxCorrection full`` (without it the
-30-degree hopper's flow rate followed the time step by tens of per cent)
-to presetSolution for these meshes.
+Their numerics differ from a preset's in two entries, which the case
+includes from ``etc/caseDicts/conicalHopper/`` after the preset: the exact
+wall traction (viscousTranspose ``wallTraction zero``; without it the
+converged scheme diverges at the cone wall) and ``ddtFluxCorrection full``
+(without it the 30-degree hopper's flow rate followed the time step by
+tens of per cent); silomesh warns where a hopper case lacks them.
 Their flow rates are not yet resolution-independent (docs/numerics.md
 "The conical hopper"); silomesh says so when it writes one.
 
@@ -67,17 +68,12 @@ cells across each orifice, for a resolution pair):
   all hexahedra, no hanging faces; docs/numerics.md "Orifice-resolving
   meshes").
 
-A preset fixes the mesh, the time stepping and the face viscosity (its
-``scheme``, SCHEMES below); silomesh writes them to
-``system/presetControls`` (included by controlDict),
-``system/presetSolution`` (included in fvSolution's PIMPLE),
-``system/presetSolvers`` (included in fvSolution's solvers) and
-``system/presetSchemes`` (included at the end of fvSchemes: the face
-viscosity and the viscousTranspose model).
-With ``cellsAcross`` or explicit graded entries the optional ``scheme``
-entry picks viscousLimit (default: the standard preset's controls),
-converged (the converged8 preset's) or courant (the fast preset's, with
-maxCo UNIFORM_COURANT_MAXCO on a uniform mesh).
+A preset fixes the mesh (``PRESETS`` below) and the numerics: the time
+stepping, the coupling and the face viscosity, which are the dictionaries
+``etc/caseDicts/presets/<name>/{controlDict,fvSolution,fvSchemes}`` that
+the case includes at the top of its own (silofoam.presets).  silomesh
+checks that a siloDict's preset and the included one are the same, and
+writes the mesh dictionaries and setFieldsDict only.
 Measured Q-hat and wall time of each preset: tutorials/silo/README.md.
 
 The mesh guard: before it builds or writes anything, silomesh works out
@@ -96,9 +92,11 @@ import re
 import sys
 
 from .conemesh import cone_grid, hopper_msh
+from . import presets
 from .foamdict import FoamDictError, parse, read
 
-__all__ = ["SiloGeometry", "GeometryError", "read_silo_dict", "write_case_dicts",
+__all__ = ["SiloGeometry", "GeometryError", "read_silo_dict",
+           "write_mesh_dicts",
            "geometry_factor", "require_planar"]
 
 #: The mesh guard: silomesh refuses, before it writes or builds anything
@@ -125,7 +123,8 @@ KEYS = {
     "expansionRatio": "graded mesh: largest size ratio of neighbour cells",
     "preset": "fast, courant32, accurate, courant48, converged8, "
               "converged16, coarse, standard, fine, graded8 or graded16 "
-              "(sets the mesh, the time stepping and the face viscosity)",
+              "(the mesh; the case's controlDict, fvSolution and fvSchemes "
+              "include the same preset's numerics)",
     "geometry": "planar (default; a slab of thickness d) or axisymmetric "
                 "(a cylinder on a wedge mesh)",
     "hopperHalfAngle": "geometry axisymmetric: a conical hopper of this "
@@ -134,42 +133,29 @@ KEYS = {
     "hopperMesh": "with hopperHalfAngle: structured (default; a "
                   "spherical-grid cone written as system/hopper.msh) or "
                   "gmsh (system/hopper.geo, unstructured above the lip)",
-    "scheme": "viscousLimit, converged or courant: the time stepping of "
-              "an explicit "
-              "mesh (cellsAcross or the graded entries; a preset sets its "
-              "own)",
-    "nOuterCorrectors": "outer iterations per step instead of the preset's "
-                        "or the scheme's (converged and courant schemes; "
-                        "an integer >= 2)",
-    "maxDeltaT": "the largest time step instead of the preset's or the "
-                 "scheme's (converged and courant schemes; a smaller one, "
-                 "for a time-step study)",
     "maxCells": "the largest mesh silomesh writes (default %g cells; a "
                 "larger one is refused before anything is written)"
                 % MAX_CELLS,
     "minCellSize": "the smallest cell silomesh writes (d; default %g)"
                    % MIN_CELL_SIZE,
-    "ddtFluxCorrection": "standard, full or none: the face flux's "
-                         "time-derivative correction instead of the "
-                         "scheme's (courant: none; a conical hopper: "
-                         "full), for a comparison",
 }
 GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
                "expansionRatio")
 
-#: Resolution presets: the mesh, the scheme and the time-step controls
-#: (docs/numerics.md, docs/accuracy.md).  fast (16 cells across an
-#: orifice), courant32 (32) and accurate (40, with 8 outer iterations per
-#: step instead of 4), all graded with the courant scheme, are the ones to
-#: use; their measured errors and wall times are in
-#: discretisation.MEASURED and tutorials/silo/README.md.  courant48 (the
-#: accurate of 2026-12-15: 48 cells, 4 outer iterations), converged8 and
-#: converged16 (the fast and accurate presets until 2026-12-15: the
-#: converged scheme at a fixed dt) and the viscous-limit presets stay
-#: selectable for comparison; the axisymmetric tutorials and their
-#: references use converged8.  With the paper's W = 9.375 d the uniform
-#: presets put 6, 8 and 12 cells across an orifice; below about 6 cells
-#: it stays on the creeping branch.
+#: The mesh half of each preset (docs/numerics.md, docs/accuracy.md); its
+#: numerics are the dictionaries etc/caseDicts/presets/<name>/ that the
+#: case's controlDict, fvSolution and fvSchemes include (silofoam.presets).
+#: fast (16 cells across an orifice), courant32 (32) and accurate (40,
+#: with 8 outer iterations per step instead of 4), all graded with the
+#: courant scheme, are the ones to use; their measured errors and wall
+#: times are in discretisation.MEASURED and tutorials/silo/README.md.
+#: courant48 (the accurate of 2026-12-15: 48 cells, 4 outer iterations),
+#: converged8 and converged16 (the fast and accurate presets until
+#: 2026-12-15: the converged scheme at a fixed dt) and the viscous-limit
+#: presets stay selectable for comparison; the axisymmetric tutorials and
+#: their references use converged8.  With the paper's W = 9.375 d the
+#: uniform presets put 6, 8 and 12 cells across an orifice; below about 6
+#: cells it stays on the creeping branch.
 #: The graded presets refine only around the openings (n cells across
 #: each orifice, bulk cells of 3.125 d, a margin of 9.375 d, expansion
 #: 1.15): graded8 gives the standard preset's answer in a third of its
@@ -177,88 +163,32 @@ GRADED_KEYS = ("orificeCells", "bulkCellSize", "refinementMargin",
 #: meshes").
 GRADED_PRESET = dict(bulkCellSize=3.125, refinementMargin=9.375,
                      expansionRatio=1.15)
-#: The numerical schemes a preset selects (docs/numerics.md):
-#: - viscousLimit: PISO (one outer iteration, 3 pressure correctors), dt
-#:   bound by maxViscousNo, eta interpolated linearly to the faces;
-#: - converged: SIMPLEC (consistent, 4 outer iterations, 1 corrector), the
-#:   transpose term with both-sides diffusion, the harmonic face viscosity
-#:   between grain cells and dt = maxDeltaT (maxViscousNo off);
-#: - courant: converged with the exact (zero) transpose traction on the
-#:   walls (transposeAtWalls zero), which removes the instability above a
-#:   viscous number of 50 (docs/numerics.md "2026-12-15"), without the
-#:   time-derivative flux correction (ddtFluxCorrection none), whose
-#:   weight made the steady flow rate depend on dt by 3 %, and dt set by
-#:   maxCo 0.5 up to maxDeltaT 0.025, above which the free surface in the
-#:   bulk cells develops column-wise wiggles that lose grains through the
-#:   top (docs/numerics.md "2026-12-15").  On a uniform mesh
-#:   (cellsAcross) maxCo is 0.25: at 0.5 the 192-cell silo stops with
-#:   grains in a top corner; on the graded presets 0.25 binds in the
-#:   orifice cells and moves Q-hat by up to -1.4 % ("2026-12-19").
-#:   Its both-sides diffusion acts only between two bulk cells
-#:   (transposeStabilisationFaces bulk: on the free surface it drove an
-#:   air updraft, "2026-12-18"), and the momentum predictor of an
-#:   intermediate outer iteration is solved to relTol 0.01, the last one
-#:   to 1e-6 (a quarter less wall time; relTol 0.1 cost the one-orifice
-#:   fast preset 1.5 % of Q-hat, "2026-12-19").
-#: Each is written to system/presetSolution (fvSolution PIMPLE, with the
-#: face flux's ddtFluxCorrection), system/presetSchemes (fvSchemes: the
-#: face viscosity interpolate(muEff) and the viscousTranspose model) and
-#: system/presetSolvers (fvSolution solvers; empty where the case's own
-#: solvers hold).
-SCHEMES = {
-    "viscousLimit": {
-        "solution": [("momentumPredictor", "yes"), ("nOuterCorrectors", 1),
-                     ("nCorrectors", 3), ("ddtFluxCorrection", "standard")],
-        "faceViscosity": "linear",
-        "viscousTranspose": [("type", "etaDifference"),
-                             ("wallTraction", "cellGradient"),
-                             ("stabilisation", 0),
-                             ("stabilisationFaces", "all")]},
-    "converged": {
-        "solution": [("momentumPredictor", "yes"), ("nOuterCorrectors", 4),
-                     ("nCorrectors", 1), ("consistent", "yes"),
-                     ("ddtFluxCorrection", "standard")],
-        "faceViscosity": "grainHarmonic alpha.grains 0.99",
-        "viscousTranspose": [("type", "etaDifference"),
-                             ("wallTraction", "cellGradient"),
-                             ("stabilisation", 1),
-                             ("stabilisationFaces", "all")]},
-}
-SCHEMES["courant"] = {
-    "solution": [(k, "none" if k == "ddtFluxCorrection" else v)
-                 for k, v in SCHEMES["converged"]["solution"]],
-    "faceViscosity": SCHEMES["converged"]["faceViscosity"],
-    "viscousTranspose": [("type", "etaDifference"), ("wallTraction", "zero"),
-                         ("stabilisation", 1), ("stabilisationFaces", "bulk")],
-    "solvers": [("U", [("solver", "PBiCGStab"), ("preconditioner", "DILU"),
-                       ("tolerance", "1e-6"), ("relTol", "0.01")]),
-                ("UFinal", [("$U", None), ("relTol", "0")])]}
-_VISCOUS = dict(scheme="viscousLimit", maxCo=0.5, maxDeltaT=0.05)
-_CONVERGED = dict(scheme="converged", maxCo=0.5)
-_COURANT = dict(scheme="courant", maxCo=0.5, maxDeltaT=0.025)
-#: maxCo of the courant scheme on a uniform mesh (cellsAcross)
-UNIFORM_COURANT_MAXCO = 0.25
 PRESETS = {
-    "fast": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=16)),
-    "courant32": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=32)),
-    "accurate": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=40),
-                     nOuterCorrectors=8),
-    "courant48": dict(_COURANT, graded=dict(GRADED_PRESET, orificeCells=48)),
-    "converged8": dict(_CONVERGED,
-                       graded=dict(GRADED_PRESET, orificeCells=8),
-                       maxDeltaT=0.0125),
-    "converged16": dict(_CONVERGED,
-                        graded=dict(GRADED_PRESET, orificeCells=16),
-                        maxDeltaT=0.0075),
-    "coarse": dict(_VISCOUS, cellsAcross=96, maxViscousNo=10),
-    "standard": dict(_VISCOUS, cellsAcross=128, maxViscousNo=5),
-    "fine": dict(_VISCOUS, cellsAcross=192, maxViscousNo=5),
-    "graded8": dict(_VISCOUS, graded=dict(GRADED_PRESET, orificeCells=8),
-                    maxViscousNo=5),
-    "graded16": dict(_VISCOUS, graded=dict(GRADED_PRESET, orificeCells=16),
-                     maxViscousNo=5),
+    "fast": dict(graded=dict(GRADED_PRESET, orificeCells=16)),
+    "courant32": dict(graded=dict(GRADED_PRESET, orificeCells=32)),
+    "accurate": dict(graded=dict(GRADED_PRESET, orificeCells=40)),
+    "courant48": dict(graded=dict(GRADED_PRESET, orificeCells=48)),
+    "converged8": dict(graded=dict(GRADED_PRESET, orificeCells=8)),
+    "converged16": dict(graded=dict(GRADED_PRESET, orificeCells=16)),
+    "coarse": dict(cellsAcross=96),
+    "standard": dict(cellsAcross=128),
+    "fine": dict(cellsAcross=192),
+    "graded8": dict(graded=dict(GRADED_PRESET, orificeCells=8)),
+    "graded16": dict(graded=dict(GRADED_PRESET, orificeCells=16)),
 }
-CONTROLS = ("scheme", "maxCo", "maxDeltaT", "maxViscousNo")
+#: siloDict entries that were numerics and where they are set now
+MOVED = {
+    "scheme": "a case's numerics are the preset it includes: the "
+              "#include lines at the top of system/controlDict, fvSolution "
+              "and fvSchemes (etc/caseDicts/presets/<name>/; a scheme's "
+              "own files are etc/caseDicts/schemes/<scheme>/)",
+    "nOuterCorrectors": "system/fvSolution: PIMPLE { nOuterCorrectors N; } "
+                        "below the preset's #include",
+    "maxDeltaT": "system/controlDict: maxDeltaT DT; below the preset's "
+                 "#include",
+    "ddtFluxCorrection": "system/fvSolution: PIMPLE { ddtFluxCorrection "
+                         "standard|full|none; } below the preset's #include",
+}
 #: Opening angle of the axisymmetric wedge (degrees)
 WEDGE_ANGLE = 5.0
 GEOMETRIES = ("planar", "axisymmetric")
@@ -266,9 +196,6 @@ GEOMETRIES = ("planar", "axisymmetric")
 HOPPER_ANGLES = (5.0, 60.0)
 #: How a conical hopper is meshed (conemesh.py, or gmsh from HOPPER_GEO)
 HOPPER_MESHES = ("structured", "gmsh")
-#: The time stepping of an explicit mesh, per scheme
-EXPLICIT_CONTROLS = {"viscousLimit": "standard", "converged": "converged8",
-                     "courant": "fast"}
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
   siloFoam: written by silofoam.silomesh from system/siloDict; do not edit
@@ -1091,86 +1018,43 @@ def read_silo_dict(case, limits=None, check_size=True):
         d = read(path)
     except (OSError, FoamDictError) as err:
         raise GeometryError(str(err)) from None
+    moved = sorted(set(d) & set(MOVED))
+    if moved:
+        raise GeometryError("%s: entry '%s' is a numerical choice and no "
+                            "longer a siloDict entry: %s"
+                            % (path, moved[0], MOVED[moved[0]]))
     unknown = sorted(set(d) - set(KEYS))
     if unknown:
         raise GeometryError("%s: unknown entry '%s'; allowed: %s"
                             % (path, unknown[0], ", ".join(sorted(KEYS))))
     for k in KEYS:
         if k not in d and k not in ("separation", "preset", "cellsAcross",
-                                    "scheme", "geometry", "hopperHalfAngle",
-                                    "hopperMesh", "nOuterCorrectors",
-                                    "maxDeltaT", "ddtFluxCorrection",
-                                    "maxCells", "minCellSize") \
+                                    "geometry", "hopperHalfAngle",
+                                    "hopperMesh", "maxCells", "minCellSize") \
                 and k not in GRADED_KEYS:
             raise GeometryError("%s: missing entry '%s' (%s)"
                                 % (path, k, KEYS[k]))
-    controls = resolution(d, path)
-    if "ddtFluxCorrection" in d:
-        value = d["ddtFluxCorrection"]
-        if value not in DDT_FLUX_CORRECTIONS:
-            raise GeometryError("%s: entry 'ddtFluxCorrection' = %r; "
-                                "allowed: %s" % (path, value, ", ".join(
-                                    DDT_FLUX_CORRECTIONS)))
-        controls = dict(controls, ddtFluxCorrection=value,
-                        preset="%s, ddtFluxCorrection %s"
-                        % (controls["preset"], value))
+    mesh = resolution(d, path)
     args = {k: d[k] for k in KEYS if k in d and k not in
-            ("preset", "cellsAcross", "scheme", "ddtFluxCorrection",
-             "maxCells", "minCellSize")
-            + OVERRIDES and k not in GRADED_KEYS}
+            ("preset", "cellsAcross", "maxCells", "minCellSize")
+            and k not in GRADED_KEYS}
     args["limits"] = (mesh_limits(d, path, *(limits or (None, None)))
                       if check_size else None)
     args["preset"] = d.get("preset")
-    if "graded" in controls:
-        args["graded"] = controls["graded"]
+    if "graded" in mesh:
+        args["graded"] = mesh["graded"]
     else:
-        args["cellsAcross"] = controls["cellsAcross"]
+        args["cellsAcross"] = mesh["cellsAcross"]
     geo = SiloGeometry(source=path, **args)
-    geo.controls = controls
+    geo.label = mesh["preset"]
     return geo
 
 
-#: siloDict entries that change a preset's (or an explicit scheme's) time
-#: stepping: its outer iterations and its largest step
-OVERRIDES = ("nOuterCorrectors", "maxDeltaT")
-#: fvSolution PIMPLE ddtFluxCorrection values (ddtFluxCorrection.H)
-DDT_FLUX_CORRECTIONS = ("standard", "full", "none")
-
-
 def resolution(d, source="siloDict"):
-    """The preset, the explicit cellsAcross or the explicit graded entries
-    of a siloDict: a dict with cellsAcross or graded, the time-step
-    controls and the preset's name ('custom' for explicit meshes), with
-    the siloDict's nOuterCorrectors and maxDeltaT where it gives them."""
-    controls = _mesh_resolution(d, source)
-    for key in OVERRIDES:
-        if key not in d:
-            continue
-        value = d[key]
-        if controls["scheme"] == "viscousLimit":
-            raise GeometryError(
-                "%s: entry '%s' with the viscousLimit scheme (preset %s): "
-                "its steps are one PISO iteration bound by maxViscousNo; "
-                "give it only with the converged or courant schemes"
-                % (source, key, controls["preset"]))
-        if key == "nOuterCorrectors" and (
-                isinstance(value, bool) or not isinstance(value, int)
-                or value < 2):
-            raise GeometryError("%s: entry 'nOuterCorrectors' = %r must be "
-                                "an integer >= 2" % (source, value))
-        if key == "maxDeltaT" and (
-                isinstance(value, bool) or not isinstance(value, (int, float))
-                or not 0 < value <= controls["maxDeltaT"]):
-            raise GeometryError(
-                "%s: entry 'maxDeltaT' = %r; allowed: (0, %g] (the preset's "
-                "or scheme's own step is the largest it was measured at)"
-                % (source, value, controls["maxDeltaT"]))
-        controls = dict(controls, preset="%s, %s %g" % (
-            controls["preset"], key, value), **{key: value})
-    return controls
-
-
-def _mesh_resolution(d, source):
+    """The mesh of a siloDict: {'preset': its label, 'graded': {...}} or
+    {'preset': ..., 'cellsAcross': N}; the label is the preset's name
+    (with ', orificeCells n' where the siloDict changes it) or 'custom'
+    for explicit entries."""
     given = [k for k in ("preset", "cellsAcross") if k in d]
     graded = [k for k in GRADED_KEYS if k in d]
     # a graded preset with its orifice resolution changed (resolution
@@ -1188,11 +1072,6 @@ def _mesh_resolution(d, source):
         if name not in PRESETS:
             raise GeometryError("%s: entry 'preset' = %r; allowed: %s"
                                 % (source, name, ", ".join(PRESETS)))
-        if "scheme" in d:
-            raise GeometryError("%s: entry 'scheme' with 'preset %s': the "
-                                "preset sets its scheme (%s); give 'scheme' "
-                                "only with cellsAcross or the graded entries"
-                                % (source, name, PRESETS[name]["scheme"]))
         if not override:
             return dict(PRESETS[name], preset=name)
         if "graded" not in PRESETS[name]:
@@ -1202,154 +1081,34 @@ def _mesh_resolution(d, source):
                                     source, name, ", ".join(
                                         k for k, v in PRESETS.items()
                                         if "graded" in v), name))
-        return dict(PRESETS[name], preset="%s, orificeCells %s" % (
-            name, d["orificeCells"]), graded=dict(
-                PRESETS[name]["graded"], orificeCells=d["orificeCells"]))
-    scheme = d.get("scheme", "viscousLimit")
-    if scheme not in SCHEMES:
-        raise GeometryError("%s: entry 'scheme' = %r; allowed: %s"
-                            % (source, scheme, ", ".join(SCHEMES)))
-    controls = {k: v for k, v in PRESETS[EXPLICIT_CONTROLS[scheme]].items()
-                if k in CONTROLS}
+        return dict(preset="%s, orificeCells %s" % (name, d["orificeCells"]),
+                    graded=dict(PRESETS[name]["graded"],
+                                orificeCells=d["orificeCells"]))
     if graded:
         missing = [k for k in GRADED_KEYS if k not in d]
         if missing:
             raise GeometryError("%s: graded mesh: missing entry '%s' (%s)"
                                 % (source, missing[0], KEYS[missing[0]]))
-        return dict(controls, graded={k: d[k] for k in GRADED_KEYS},
-                    preset="custom")
+        return dict(graded={k: d[k] for k in GRADED_KEYS}, preset="custom")
     if "cellsAcross" not in d:
         raise GeometryError("%s: missing entry 'preset' (%s), 'cellsAcross' "
                             "(%s) or the graded entries (%s)"
                             % (source, KEYS["preset"], KEYS["cellsAcross"],
                                ", ".join(GRADED_KEYS)))
-    if scheme == "courant":
-        controls["maxCo"] = UNIFORM_COURANT_MAXCO
-    return dict(controls, cellsAcross=d["cellsAcross"], preset="custom")
+    return dict(cellsAcross=d["cellsAcross"], preset="custom")
 
 
-def preset_controls(controls):
-    """Text of system/presetControls (included by controlDict)."""
-    if "graded" in controls:
-        lines = ["// preset %s: graded mesh, %s\n" % (
-            controls["preset"], ", ".join("%s %g" % kv for kv in
-                                          sorted(controls["graded"].items())))]
-    else:
-        lines = ["// preset %s: %d cells across the silo\n"
-                 % (controls["preset"], controls["cellsAcross"])]
-    lines.append("// scheme %s (docs/numerics.md)\n" % controls["scheme"])
-    lines.append("maxCo           %g;\n" % controls["maxCo"])
-    lines.append("maxAlphaCo      %g;\n" % controls["maxCo"])
-    lines.append("maxDeltaT       %g;\n" % controls["maxDeltaT"])
-    if "maxViscousNo" in controls:
-        lines.append("// Viscous number nu dt/dx^2 (docs/numerics.md)\n")
-        lines.append("maxViscousNo    %g;\n" % controls["maxViscousNo"])
-    else:
-        lines.append("// no maxViscousNo: the step is set by maxDeltaT and "
-                     "maxCo\n")
-    return HEADER % "presetControls" + "".join(lines)
-
-
-def _entries(pairs):
-    return "".join("%-15s %s;\n" % (k, v) for k, v in pairs)
-
-
-def solution_entries(controls, hopper=False):
-    """The PIMPLE entries of a preset: its scheme's, with the preset's own
-    nOuterCorrectors where it sets one (accurate), and the face flux's
-    ddtFluxCorrection of a conical hopper (HOPPER_SOLUTION) or of the
-    siloDict."""
-    own = dict(HOPPER_SOLUTION) if hopper else {}
-    own.update((k, controls[k]) for k in ("nOuterCorrectors",
-                                          "ddtFluxCorrection")
-               if k in controls)
-    return [(k, own.get(k, v))
-            for k, v in SCHEMES[controls["scheme"]]["solution"]]
-
-
-def preset_solution(controls, hopper=False):
-    """Text of system/presetSolution (included in fvSolution's PIMPLE)."""
-    return (HEADER % "presetSolution"
-            + "// preset %s, scheme %s\n" % (controls["preset"],
-                                             controls["scheme"])
-            + _entries(solution_entries(controls, hopper)))
-
-
-def preset_solvers(controls):
-    """Text of system/presetSolvers (included at the end of fvSolution's
-    solvers: an exact name there overrides the case's "U.*")."""
-    text = (HEADER % "presetSolvers"
-            + "// preset %s, scheme %s\n" % (controls["preset"],
-                                             controls["scheme"]))
-    solvers = SCHEMES[controls["scheme"]].get("solvers", [])
-    if not solvers:
-        return text + "// none: the case's own solvers hold\n"
-    for name, entries in solvers:
-        text += "%s\n{\n" % name + "".join(
-            "    %s;\n" % k if v is None else "    %-15s %s;\n" % (k, v)
-            for k, v in entries) + "}\n"
-    return text
-
-
-def solver_settings(scheme):
-    """{name: {entry: value}} of a scheme's presetSolvers, with each
-    '$name' entry expanded (as OpenFOAM reads it)."""
-    out = {}
-    for name, entries in SCHEMES[scheme].get("solvers", []):
-        out[name] = {}
-        for k, v in entries:
-            if v is None:
-                out[name].update(out[k.lstrip("$")])
-            else:
-                out[name][k] = v
-    return out
-
-
-#: What the conical hopper's meshes change in the preset's numerics:
-#: - the exact (zero) transpose traction on its walls; with the
-#:   extrapolated cell gradient the converged scheme diverges at the cone
-#:   wall (docs/numerics.md "The conical hopper");
-#: - the full time-derivative flux correction: without it the pressure
-#:   smoothing of the face flux scales with dt and the 30-degree hopper's
-#:   flow rate (16 cells across the orifice) moved by -40 % per halving
-#:   of the step; with it, by +1 ... +2 % (at 45 degrees, or 32 cells, it
-#:   still follows the step: docs/numerics.md "2026-12-20").
-HOPPER_TRANSPOSE = [("wallTraction", "zero")]
-HOPPER_SOLUTION = [("ddtFluxCorrection", "full")]
-
-
-def transpose_entries(controls, hopper=False):
-    """The viscousTranspose entries (fvSchemes) of a preset's scheme, with
-    a conical hopper's wall traction."""
-    own = dict(HOPPER_TRANSPOSE) if hopper else {}
-    return [(k, own.get(k, v))
-            for k, v in SCHEMES[controls["scheme"]]["viscousTranspose"]]
-
-
-def preset_schemes(controls, hopper=False):
-    """Text of system/presetSchemes (included at the end of fvSchemes): the
-    face viscosity and the viscousTranspose model of the preset's scheme,
-    with the conical hopper's wall traction."""
-    return (HEADER % "presetSchemes"
-            + "// preset %s, scheme %s\n" % (controls["preset"],
-                                             controls["scheme"])
-            + "interpolationSchemes\n{\n    interpolate(muEff) %s;\n}\n\n"
-            % SCHEMES[controls["scheme"]]["faceViscosity"]
-            + "viscousTranspose\n{\n" + "".join(
-                "    %-19s %s;\n" % kv
-                for kv in transpose_entries(controls, hopper)) + "}\n")
-
-
-def write_case_dicts(case, limits=None):
-    """Write the mesh and case dictionaries of case/system/siloDict;
-    nothing when the siloDict is refused.  limits: as read_silo_dict's."""
+def write_mesh_dicts(case, limits=None):
+    """Write the mesh dictionaries and setFieldsDict of
+    case/system/siloDict, after checking that the case includes the
+    numerics of the siloDict's preset (silofoam.presets); nothing when
+    either is refused.  limits: as read_silo_dict's."""
     geo = read_silo_dict(case, limits)
-    hopper = geo.hopper is not None
-    files = [("presetControls", preset_controls(geo.controls)),
-             ("presetSolution", preset_solution(geo.controls, hopper)),
-             ("presetSolvers", preset_solvers(geo.controls)),
-             ("presetSchemes", preset_schemes(geo.controls, hopper)),
-             ("setFieldsDict", geo.set_fields_dict())] + geo.mesh_files()
+    try:
+        presets.check(case, geo.preset)
+    except (OSError, presets.PresetError, FoamDictError) as err:
+        raise GeometryError(str(err)) from None
+    files = [("setFieldsDict", geo.set_fields_dict())] + geo.mesh_files()
     for name, text in files:
         with open(os.path.join(case, "system", name), "w") as f:
             f.write(text)
@@ -1453,13 +1212,28 @@ def hopper_warnings(case, geo):
                      "relaxationFactors (docs/numerics.md \"2026-12-21\")"
                      % (eta, geo.hopper["angle"], HOPPER_STEEP_ANGLE,
                         needed))
-    outer = dict(solution_entries(geo.controls)).get("nOuterCorrectors", 1)
-    if outer < HOPPER_OUTER_ITERATIONS:
-        lines.append("%d outer iterations per step on a conical hopper: "
+    try:
+        own = presets.case_numerics(case)
+    except (OSError, FoamDictError):
+        own = {}
+    pimple = own.get("fvSolution", {}).get("PIMPLE", {})
+    transpose = own.get("fvSchemes", {}).get("viscousTranspose", {})
+    outer = pimple.get("nOuterCorrectors", 1)
+    if own and outer < HOPPER_OUTER_ITERATIONS:
+        lines.append("%s outer iterations per step on a conical hopper: "
                      "with the viscosity relaxed by 0.3, 32 give Q_hat "
                      "205.9 and 64 give 206.3 (30 degrees, 16 cells); set "
-                     "'nOuterCorrectors %d;' in siloDict"
+                     "'nOuterCorrectors %d;' in fvSolution's PIMPLE"
                      % (outer, HOPPER_OUTER_ITERATIONS))
+    if own and (transpose.get("wallTraction") != "zero"
+                or pimple.get("ddtFluxCorrection") != "full"):
+        lines.append("a conical hopper without its numerics (viscousTranspose "
+                     "wallTraction %s, PIMPLE ddtFluxCorrection %s): include "
+                     "$SILOFOAM_DIR/etc/caseDicts/conicalHopper/fvSchemes "
+                     "and .../fvSolution after the preset (the "
+                     "conicalHopper tutorial does; docs/numerics.md \"The "
+                     "conical hopper\")" % (transpose.get("wallTraction"),
+                                            pimple.get("ddtFluxCorrection")))
     cells = (geo.graded or {}).get("orificeCells")
     if cells is not None and cells < HOPPER_SMOOTHING_CELLS:
         lines.append("%d cells across the orifice of a conical hopper: "
@@ -1526,12 +1300,12 @@ def main(argv=None):
         return 2
     case, mesh, limits = parsed
     try:
-        geo = write_case_dicts(case, limits)
+        geo = write_mesh_dicts(case, limits)
     except GeometryError as err:
         print("silomesh: ERROR: %s" % err, file=sys.stderr)
         return 1
     print("silomesh: preset %s; %s"
-          % (geo.controls["preset"], geo.summary()))
+          % (geo.label, geo.summary()))
     print("silomesh: mesh it with: %s"
           % "; ".join(cmd for _, cmd in geo.mesh_commands()))
     if geo.hopper is not None:

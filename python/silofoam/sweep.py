@@ -19,14 +19,14 @@ refuses, before writing it, a finished case fitted over another window).
 --orifice-cells n: the --preset's scheme with n cells across each orifice
 (siloDict 'preset P; orificeCells n;'), for a resolution pair.
 --outer-iterations N: N outer iterations per step instead of the preset's
-(siloDict nOuterCorrectors N; folder suffix _outer<N>).
+(fvSolution PIMPLE nOuterCorrectors N; folder suffix _outer<N>).
 --max-delta-t DT: the largest time step DT instead of the preset's
-(siloDict maxDeltaT DT; folder suffix _dt<DT>), for a time-step study.
+(controlDict maxDeltaT DT; folder suffix _dt<DT>), for a time-step study.
 --ddt-flux-correction standard|full|none: the face flux's
-time-derivative correction instead of the scheme's (siloDict
-ddtFluxCorrection; folder suffix _ddt<X>); silomesh gives a conical
-hopper full, without which the 30-degree hopper's flow rate followed the
-time step by -40 % per halving (docs/numerics.md "2026-12-20").
+time-derivative correction instead of the scheme's (fvSolution PIMPLE
+ddtFluxCorrection; folder suffix _ddt<X>); a conical hopper includes
+full, without which the 30-degree hopper's flow rate followed the time
+step by -40 % per halving (docs/numerics.md "2026-12-20").
 --fill-height H: the grains filled to H instead of the tutorial's
 (siloDict fillHeight H; folder suffix _fill<H>); with strong wall
 friction the tutorial's 140 d drains through a head-dependent transient
@@ -77,9 +77,13 @@ import time
 
 import numpy as np
 
+from . import case as silocase, presets
 from .foamdict import read
-from .silomesh import (DDT_FLUX_CORRECTIONS, PRESETS, hopper_eta_relaxation,
-                       viscosity_relaxation, write_case_dicts)
+from .silomesh import (PRESETS, hopper_eta_relaxation, viscosity_relaxation,
+                       write_mesh_dicts)
+
+#: fvSolution PIMPLE ddtFluxCorrection values (ddtFluxCorrection.H)
+DDT_FLUX_CORRECTIONS = ("standard", "full", "none")
 
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(
@@ -156,20 +160,11 @@ def set_eta_max_cap(path, cap):
         _replace_line(path, "etaMax", r"\g<0>\n        etaMaxCap   %s;" % cap)
 
 
-def _set_silo_entry(silo, key, value):
-    """Set siloDict's key (replaced, or added after its preset or
-    cellsAcross line)."""
-    with open(silo) as f:
-        text = f.read()
-    if re.search(r"(?m)^\s*%s\s" % key, text):
-        _edit(silo, key, value)
-        return
-    text, n = re.subn(r"(?m)^(\s*(preset|cellsAcross)\s+[^;]+;.*)$",
-                      r"\1\n%s %s;" % (key, value), text, count=1)
-    if n != 1:
-        raise RuntimeError("%s: no preset or cellsAcross entry" % silo)
-    with open(silo, "w") as f:
-        f.write(text)
+def _piso(preset):
+    """Whether a preset's steps are one PISO iteration (the viscous-limit
+    scheme: one outer iteration, the step bound by maxViscousNo)."""
+    return presets.numerics(preset)["fvSolution"]["PIMPLE"][
+        "nOuterCorrectors"] == 1
 
 
 def make_case(case, tutorial, key, value, args):
@@ -184,18 +179,23 @@ def make_case(case, tutorial, key, value, args):
     silo = os.path.join(case, "system", "siloDict")
     if args.cells is not None:
         _replace_line(silo, "preset", "cellsAcross     %d;" % args.cells)
-    elif args.orifice_cells is not None:
-        _replace_line(silo, "preset", "preset          %s;\n"
-                      "orificeCells    %d;" % (args.preset,
-                                               args.orifice_cells))
+        silocase.set_scheme(case, "viscousLimit", uniform=True)
     else:
-        _edit(silo, "preset", args.preset)
+        silocase.set_preset(case, args.preset)
+        if args.orifice_cells is not None:
+            _replace_line(silo, "preset", "preset          %s;\n"
+                          "orificeCells    %d;" % (args.preset,
+                                                   args.orifice_cells))
+    pimple = {}
     if args.outer_iterations is not None:
-        _set_silo_entry(silo, "nOuterCorrectors", str(args.outer_iterations))
-    if args.max_delta_t is not None:
-        _set_silo_entry(silo, "maxDeltaT", repr(args.max_delta_t))
+        pimple["nOuterCorrectors"] = args.outer_iterations
     if args.ddt_flux_correction is not None:
-        _set_silo_entry(silo, "ddtFluxCorrection", args.ddt_flux_correction)
+        pimple["ddtFluxCorrection"] = args.ddt_flux_correction
+    if pimple:
+        silocase.set_entries(case, "fvSolution", {"PIMPLE": pimple})
+    if args.max_delta_t is not None:
+        silocase.set_entries(case, "controlDict",
+                             {"maxDeltaT": args.max_delta_t})
     if args.fill_height is not None:
         _edit(silo, "fillHeight", repr(args.fill_height))
     _edit(os.path.join(case, "system", "controlDict"), "endTime",
@@ -257,9 +257,9 @@ def make_case(case, tutorial, key, value, args):
         os.makedirs(swept)
         for name in MODEL_FILES:
             shutil.copy(os.path.join(case, "constant", name), swept)
-    # the preset's files now (the run writes them again): a bad siloDict
+    # the mesh dictionaries now (the run writes them again): a bad siloDict
     # stops the set-up, not a queued job
-    write_case_dicts(case)
+    write_mesh_dicts(case)
 
 
 def _set_patch(path, name, body):
@@ -491,16 +491,17 @@ def main(argv=None):
                     "across each orifice (a resolution pair)")
     ap.add_argument("--outer-iterations", type=int, default=None,
                     metavar="N", help="N outer iterations per step instead "
-                    "of the preset's (siloDict nOuterCorrectors; courant and "
-                    "converged presets)")
+                    "of the preset's (fvSolution PIMPLE nOuterCorrectors; "
+                    "courant and converged presets)")
     ap.add_argument("--max-delta-t", type=float, default=None,
                     metavar="DT", help="the largest time step DT instead of "
-                    "the preset's (siloDict maxDeltaT; courant and converged "
-                    "presets; a smaller one, for a time-step study)")
+                    "the preset's (controlDict maxDeltaT; courant and "
+                    "converged presets; a smaller one, for a time-step study)")
     ap.add_argument("--ddt-flux-correction", default=None,
                     choices=DDT_FLUX_CORRECTIONS,
                     help="the face flux's time-derivative correction "
-                    "instead of the scheme's (siloDict ddtFluxCorrection; "
+                    "instead of the scheme's (fvSolution PIMPLE "
+                    "ddtFluxCorrection; "
                     "a conical hopper's is full)")
     ap.add_argument("--outer-tolerance", type=float, nargs=2, default=None,
                     metavar=("U_TOL", "ETA_TOL"),
@@ -584,7 +585,7 @@ def main(argv=None):
         if a.outer_iterations < 2:
             ap.error("--outer-iterations %d: must be >= 2 (leave the option "
                      "out for the preset's)" % a.outer_iterations)
-        if PRESETS[a.preset]["scheme"] == "viscousLimit":
+        if _piso(a.preset):
             ap.error("--outer-iterations with --preset %s: its scheme is "
                      "viscousLimit (one PISO iteration per step); use a "
                      "courant or converged preset" % a.preset)
@@ -598,8 +599,8 @@ def main(argv=None):
                      % tuple(a.outer_tolerance))
         name += "_tol%g_%g" % tuple(a.outer_tolerance)
     if a.max_delta_t is not None:
-        largest = PRESETS[a.preset].get("maxDeltaT")
-        if PRESETS[a.preset]["scheme"] == "viscousLimit":
+        largest = presets.numerics(a.preset)["controlDict"]["maxDeltaT"]
+        if _piso(a.preset):
             ap.error("--max-delta-t with --preset %s: its scheme is "
                      "viscousLimit (its step is bound by maxViscousNo); use "
                      "a courant or converged preset" % a.preset)

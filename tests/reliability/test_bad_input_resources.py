@@ -19,6 +19,7 @@ it starts, and write nothing.
 """
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -26,6 +27,7 @@ import sys
 import pytest
 
 from conftest import ROOT
+from silofoam import case as silofoam_case
 from unit.test_flowrate import synthetic, write_logs
 
 SILOMESH = [sys.executable, "-m", "silofoam.silomesh"]
@@ -57,6 +59,10 @@ def tutorial_case(case_dir, tutorial, replace):
             lines.append(value)
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
+    # the numerics of the preset the lines name go with them
+    preset = re.search(r"\bpreset (\w+);", replace.get("preset", ""))
+    if preset:
+        silofoam_case.set_numerics(case_dir, preset.group(1))
 
 
 def listing(case):

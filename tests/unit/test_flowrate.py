@@ -103,7 +103,7 @@ def tutorial_copy(tmp_path, name="twoOrifice"):
     for sub in ("system", "constant"):
         shutil.copytree(os.path.join(ROOT, "tutorials", "silo", name, sub),
                         os.path.join(case, sub))
-    silomesh.write_case_dicts(case)     # the preset files, as Allrun does
+    silomesh.write_mesh_dicts(case)     # as Allrun does
     return case
 
 
@@ -125,23 +125,13 @@ def test_accurate_preset_is_measured_with_its_outer_iterations(
     """accurate is the courant scheme with 8 outer iterations (40 cells
     across an orifice): measured as written, not measured with the
     scheme's 4 forced back."""
-    from silofoam import discretisation, silomesh
+    from silofoam import case as silofoam_case, discretisation, silomesh
     case = tutorial_copy(tmp_path)
-    path = os.path.join(case, "system", "siloDict")
-    with open(path) as f:
-        s = f.read()
-    with open(path, "w") as f:
-        f.write(s.replace("preset          %s;" % TUTORIAL_PRESET,
-                          "preset accurate;"))
-    silomesh.write_case_dicts(case)
+    silofoam_case.set_preset(case, "accurate")
+    silomesh.write_mesh_dicts(case)
     if n_outer:
-        path = os.path.join(case, "system", "presetSolution")
-        with open(path) as f:
-            s = f.read()
-        assert "nOuterCorrectors 8;" in s
-        with open(path, "w") as f:
-            f.write(s.replace("nOuterCorrectors 8;",
-                              "nOuterCorrectors %d;" % n_outer))
+        silofoam_case.set_entries(case, "fvSolution",
+                                  {"PIMPLE": {"nOuterCorrectors": n_outer}})
     err = discretisation.measured_error(case)
     if measured:
         assert err["preset"] == "accurate"
@@ -155,37 +145,39 @@ def test_accurate_preset_is_measured_with_its_outer_iterations(
     ("system/siloDict", "separation      18.75;", "separation      9.375;",
      "separation = 9.375"),
     ("system/siloDict", "preset          %s;" % TUTORIAL_PRESET,
-     "cellsAcross 100;",
+     "cellsAcross 96;",
      "no measured preset"),
     ("system/siloDict", "preset          %s;" % TUTORIAL_PRESET,
      "preset          %s;\norificeCells 20;" % TUTORIAL_PRESET,
      "orificeCells 20 instead of the preset's"),
     ("system/siloDict", "preset          %s;" % TUTORIAL_PRESET,
      "preset          %s;\nnOuterCorrectors 16;" % TUTORIAL_PRESET,
-     "nOuterCorrectors 16 instead of the preset's"),
-    ("system/siloDict", "preset          %s;" % TUTORIAL_PRESET,
-     "preset          %s;\nmaxDeltaT 0.0125;" % TUTORIAL_PRESET,
-     "maxDeltaT 0.0125 instead of the preset's"),
-    ("system/siloDict", "preset          %s;" % TUTORIAL_PRESET,
-     "preset          %s;\nddtFluxCorrection full;" % TUTORIAL_PRESET,
-     "ddtFluxCorrection full instead of the preset's"),
+     "siloDict: entry 'nOuterCorrectors' is a numerical choice"),
+    ("system/controlDict", "presets/accurate/controlDict",
+     "presets/fast/controlDict",
+     "has 'preset accurate;' but system/controlDict includes preset 'fast'"),
     ("constant/transportProperties", "etaMax      1800;", "etaMax      300;",
      "etaMax = 300"),
-    ("system/fvSolution", '#include "presetSolution"',
-     '#include "presetSolution"\n    nOuterCorrectors 3;', "time stepping"),
-    ("system/fvSchemes", '#include "presetSchemes"',
-     '#include "presetSchemes"\n'
-     'interpolationSchemes { interpolate(muEff) linear; }',
-     "interpolate(muEff) = linear"),
-    ("system/fvSchemes", '#include "presetSchemes"',
-     '#include "presetSchemes"\nviscousTranspose { stabilisationFaces all; }',
-     "viscousTranspose stabilisationFaces = all"),
-    ("system/fvSolution", '#include "presetSolution"',
-     '#include "presetSolution"\n    ddtFluxCorrection standard;',
-     "PIMPLE ddtFluxCorrection = standard"),
-    ("system/fvSolution", '#include "presetSolvers"',
-     '#include "presetSolvers"\n    UFinal { $U; tolerance 1e-9; relTol 0; }',
-     "solvers UFinal tolerance = 1e-09"),
+    ("system/controlDict", "adjustTimeStep  yes;",
+     "adjustTimeStep  yes;\nmaxDeltaT 0.0125;",
+     "controlDict maxDeltaT = 0.0125, not the preset's 0.025"),
+    ("system/fvSolution", "PIMPLE\n{\n",
+     "PIMPLE\n{\n    nOuterCorrectors 3;\n",
+     "fvSolution PIMPLE/nOuterCorrectors = 3, not the preset's 8"),
+    ("system/fvSchemes", "    default         linear;\n",
+     "    default         linear;\n    interpolate(muEff) linear;\n",
+     "interpolationSchemes/interpolate(muEff) = linear, not the preset's "
+     "['grainHarmonic', 'alpha.grains', 0.99]"),
+    ("system/fvSchemes", "snGradSchemes",
+     "viscousTranspose { stabilisationFaces all; }\nsnGradSchemes",
+     "viscousTranspose/stabilisationFaces = all"),
+    ("system/fvSolution", "PIMPLE\n{\n",
+     "PIMPLE\n{\n    ddtFluxCorrection standard;\n",
+     "PIMPLE/ddtFluxCorrection = standard"),
+    ("system/fvSolution", "    p_rghFinal\n",
+     "    UFinal { solver PBiCGStab; preconditioner DILU; tolerance 1e-9; "
+     "relTol 0; }\n    p_rghFinal\n",
+     "solvers/UFinal/tolerance = 1e-09"),
 ])
 def test_changed_case_is_not_measured(tmp_path, file, old, new, why):
     from silofoam import discretisation

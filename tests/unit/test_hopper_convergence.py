@@ -99,9 +99,10 @@ def test_flat_reference_case(tmp_path):
     case = str(tmp_path / "flat")
     hc.make_flat(case, 24)
     g = silomesh.read_silo_dict(case)
-    assert g.hopper is None and g.controls["scheme"] == "courant"
-    assert g.controls["graded"]["expansionRatio"] == 1.3
-    silomesh.write_case_dicts(case)
+    assert g.hopper is None and g.graded["expansionRatio"] == 1.3
+    from silofoam import presets
+    assert presets.scheme(presets.check(case, None)) == "courant"
+    silomesh.write_mesh_dicts(case)
     silo = foamdict.read(os.path.join(case, "system", "siloDict"))
     assert (silo["siloWidth"], silo["siloHeight"], silo["fillHeight"],
             silo["orificeWidth"]) == (60, 200, 180, 9.375)
@@ -132,7 +133,7 @@ def test_time_step_levels_and_table(tmp_path, monkeypatch):
     case = str(tmp_path / "flat")
     hc.make_flat(case, 24, "harmonic", 0.0125)
     assert foamdict.read(os.path.join(case, "system",
-                                      "siloDict"))["maxDeltaT"] == 0.0125
+                                      "controlDict"))["maxDeltaT"] == 0.0125
     assert hc.flat_name("harmonic", 24, 0.0125) == "harmonic_n24_dt0.0125"
     assert ("harmonic", 24, 0.0125) in hc.flat_cases("harmonic")
     results = {"harmonic_n16": {"30": _case(120.0)},
@@ -192,11 +193,10 @@ def test_relaxed_levels_and_table(tmp_path, monkeypatch):
     assert argv[argv.index("--values") + 1] == "15"
     case = str(tmp_path / "flat")
     hc.make_flat(case, 16, "harmonic", None, 32, 0.3)
-    silomesh.write_case_dicts(case)
+    silomesh.write_mesh_dicts(case)
     fv = foamdict.read(os.path.join(case, "system", "fvSolution"))
     assert fv["relaxationFactors"]["fields"]["nu1"] == 0.3
-    assert foamdict.read(os.path.join(
-        case, "system", "siloDict"))["nOuterCorrectors"] == 32
+    assert fv["PIMPLE"]["nOuterCorrectors"] == 32
     # Q = 240 - 320/n: first order exactly, so the pair n = 32, 48 gives
     # 240 with order 1 and 233.33 + 3.33/1.25 = 236 with order 2
     q = {n: 240.0 - 320.0 / n for n in (16, 32, 48)}

@@ -2,6 +2,8 @@
 """Silo geometry from siloDict: orifice edges on cell faces, clear errors
 for silos that cannot be built."""
 
+import re
+
 import pytest
 
 from silofoam.silomesh import GeometryError, SiloGeometry
@@ -170,8 +172,16 @@ def tutorial_with(case_dir, tutorial, lines):
     path = os.path.join(case_dir, "system", "siloDict")
     text = "\n".join(l for l in open(path).read().splitlines()
                      if not l.startswith("preset"))
+    # the numerics go with the lines: the named preset's, or an explicit
+    # mesh's scheme (silofoam.case)
+    preset = re.search(r"(?m)^preset\s+(\w+);", lines)
     with open(path, "w") as f:
         f.write(text + "\n" + lines)
+    from silofoam import case as silofoam_case, presets
+    if preset and preset.group(1) in presets.names():
+        silofoam_case.set_numerics(case_dir, preset.group(1))
+    elif "cellsAcross" in lines or "bulkCellSize" in lines:
+        silofoam_case.set_scheme(case_dir, "viscousLimit")
 
 
 @pytest.mark.parametrize("tutorial,nOrifices", [("twoOrifice", 2),
@@ -200,112 +210,101 @@ def test_blockmesh_of_graded_dict(case_dir, tutorial, nOrifices):
 
 
 @pytest.mark.parametrize("lines,text", [
-    ("preset fast;\nscheme converged;\n", "entry 'scheme' with 'preset fast'"),
-    ("cellsAcross 128;\nscheme piso;\n", "entry 'scheme' = 'piso'; allowed: "
-     "viscousLimit, converged, courant"),
-])
-def test_bad_scheme_is_refused(case_dir, lines, text):
-    test_graded_dict_combinations_are_refused(case_dir, lines, text)
-
-
-@pytest.mark.parametrize("lines,text", [
     ("preset standard;\norificeCells 20;\n",
      "entry 'orificeCells' with 'preset standard': only a graded preset's"),
     ("preset accurate;\norificeCells 20;\nbulkCellSize 3;\n",
      "give one of 'preset', 'cellsAcross' or the graded entries"),
     ("preset accurate;\norificeCells 20.5;\n",
      "entry 'orificeCells' = 20.5 must be an integer >= 2"),
-    ("preset standard;\nnOuterCorrectors 8;\n",
-     "entry 'nOuterCorrectors' with the viscousLimit scheme (preset "
-     "standard)"),
-    ("preset accurate;\nnOuterCorrectors 1;\n",
-     "entry 'nOuterCorrectors' = 1 must be an integer >= 2"),
-    ("preset accurate;\nnOuterCorrectors 8.5;\n",
-     "entry 'nOuterCorrectors' = 8.5 must be an integer >= 2"),
-    ("preset standard;\nmaxDeltaT 0.01;\n",
-     "entry 'maxDeltaT' with the viscousLimit scheme (preset standard)"),
-    ("preset accurate;\nmaxDeltaT 0.05;\n",
-     "entry 'maxDeltaT' = 0.05; allowed: (0, 0.025]"),
-    ("preset fast;\nmaxDeltaT 0;\n",
-     "entry 'maxDeltaT' = 0; allowed: (0, 0.025]"),
-    ("preset fast;\nmaxDeltaT small;\n",
-     "entry 'maxDeltaT' = 'small'; allowed: (0, 0.025]"),
-    ("preset fast;\nddtFluxCorrection Full;\n",
-     "entry 'ddtFluxCorrection' = 'Full'; allowed: standard, full, none"),
+    # the numerics' entries are refused in siloDict, with their new place
+    ("preset accurate;\nnOuterCorrectors 16;\n",
+     "entry 'nOuterCorrectors' is a numerical choice and no longer a "
+     "siloDict entry: system/fvSolution: PIMPLE { nOuterCorrectors N; }"),
+    ("preset fast;\nmaxDeltaT 0.0125;\n",
+     "entry 'maxDeltaT' is a numerical choice and no longer a siloDict "
+     "entry: system/controlDict: maxDeltaT DT;"),
+    ("preset fast;\nddtFluxCorrection full;\n",
+     "entry 'ddtFluxCorrection' is a numerical choice and no longer a "
+     "siloDict entry: system/fvSolution: PIMPLE { ddtFluxCorrection"),
+    ("cellsAcross 128;\nscheme courant;\n",
+     "entry 'scheme' is a numerical choice and no longer a siloDict "
+     "entry: a case's numerics are the preset it includes"),
 ])
 def test_bad_override_is_refused(case_dir, lines, text):
-    """The preset overrides orificeCells, nOuterCorrectors and
-    maxDeltaT."""
+    """The preset overrides orificeCells only; the numerics' entries that
+    siloDict once took are refused, naming where they are set now."""
     test_graded_dict_combinations_are_refused(case_dir, lines, text)
 
 
-def test_orifice_cells_override_keeps_the_preset_scheme(case_dir):
-    """'preset accurate; orificeCells 20;': accurate's scheme, steps and
-    8 outer iterations on a 20-cell orifice (a resolution pair)."""
+def test_orifice_cells_override_keeps_the_preset_numerics(case_dir):
+    """'preset accurate; orificeCells 20;': accurate's numerics (its
+    steps and 8 outer iterations, included as they are) on a 20-cell
+    orifice (a resolution pair)."""
     import os
-    from silofoam import foamdict, silomesh
+    from silofoam import foamdict, presets, silomesh
     tutorial_with(case_dir, "twoOrifice",
                   "preset accurate;\norificeCells 20;\n")
     g = silomesh.read_silo_dict(case_dir)
     assert g.nW == 20 and g.dxOrifice == pytest.approx(9.375 / 20)
-    assert g.controls["graded"] == dict(silomesh.GRADED_PRESET,
-                                        orificeCells=20)
+    assert g.graded == dict(silomesh.GRADED_PRESET, orificeCells=20)
+    assert g.label == "accurate, orificeCells 20"
     assert silomesh.PRESETS["accurate"]["graded"]["orificeCells"] == 40
-    silomesh.write_case_dicts(case_dir)
-    ctrl = foamdict.read(os.path.join(case_dir, "system", "presetControls"))
+    before = {f: open(os.path.join(case_dir, "system", f)).read()
+              for f in presets.FILES}
+    silomesh.write_mesh_dicts(case_dir)
+    for f, text in before.items():
+        assert open(os.path.join(case_dir, "system", f)).read() == text
+    ctrl = foamdict.read(os.path.join(case_dir, "system", "controlDict"))
     assert ctrl["maxCo"] == 0.5 and ctrl["maxDeltaT"] == 0.025
     pimple = foamdict.read(os.path.join(case_dir, "system",
                                         "fvSolution"))["PIMPLE"]
     assert pimple["nOuterCorrectors"] == 8
-    assert "preset accurate, orificeCells 20" in open(os.path.join(
-        case_dir, "system", "presetSolution")).read()
+    assert presets.changed(case_dir, "accurate") == []
 
 
-@pytest.mark.parametrize("lines,n_outer,name", [
-    ("preset accurate;\nnOuterCorrectors 16;\n", 16,
-     "preset accurate, nOuterCorrectors 16"),
-    ("preset fast;\norificeCells 24;\nnOuterCorrectors 8;\n", 8,
-     "preset fast, orificeCells 24, nOuterCorrectors 8"),
-    ("orificeCells 16;\nbulkCellSize 3.125;\nrefinementMargin 9.375;\n"
-     "expansionRatio 1.15;\nscheme courant;\nnOuterCorrectors 12;\n", 12,
-     "preset custom, nOuterCorrectors 12"),
+@pytest.mark.parametrize("entries,changed", [
+    ({"fvSolution": {"PIMPLE": {"nOuterCorrectors": 16}}},
+     [("fvSolution", "PIMPLE/nOuterCorrectors", 16, 8)]),
+    ({"controlDict": {"maxDeltaT": 0.00625}},
+     [("controlDict", "maxDeltaT", 0.00625, 0.025)]),
+    ({"fvSchemes": {"viscousTranspose": {"stabilisation": 0.5}},
+      "fvSolution": {"PIMPLE": {"ddtFluxCorrection": "full"}}},
+     [("fvSolution", "PIMPLE/ddtFluxCorrection", "full", "none"),
+      ("fvSchemes", "viscousTranspose/stabilisation", 0.5, 1)]),
 ])
-def test_outer_iteration_override(case_dir, lines, n_outer, name):
-    """'nOuterCorrectors N' beside a preset or an explicit courant mesh:
-    the same scheme, mesh and steps with N outer iterations (the hopper's
-    count study, docs/numerics.md "2026-12-20")."""
-    import os
-    from silofoam import foamdict, silomesh
-    tutorial_with(case_dir, "twoOrifice", lines)
-    silomesh.write_case_dicts(case_dir)
-    pimple = foamdict.read(os.path.join(case_dir, "system",
-                                        "fvSolution"))["PIMPLE"]
-    assert pimple["nOuterCorrectors"] == n_outer
-    assert pimple["nCorrectors"] == 1 and pimple["consistent"] == "yes"
-    assert name in open(os.path.join(case_dir, "system",
-                                     "presetSolution")).read()
-    ctrl = foamdict.read(os.path.join(case_dir, "system", "presetControls"))
-    assert ctrl["maxCo"] == 0.5 and ctrl["maxDeltaT"] == 0.025
+def test_an_entry_over_the_preset(case_dir, entries, changed):
+    """silofoam.case.set_entries beside the included preset: the entry
+    wins, every other entry stays the preset's, and presets.changed
+    lists exactly what differs."""
+    from silofoam import case as silofoam_case, presets
+    tutorial_with(case_dir, "twoOrifice", "preset accurate;\n")
+    for file, e in entries.items():
+        silofoam_case.set_entries(case_dir, file, e)
+    assert presets.changed(case_dir, "accurate") == changed
+    own = presets.case_numerics(case_dir)
+    for file, keys, got, _ in changed:
+        assert presets.lookup(own[file], keys.split("/")) == got
 
 
-def test_time_step_override(case_dir):
-    """'maxDeltaT DT' beside a preset (with its other override): the
-    preset's mesh, scheme and outer iterations, a smaller largest step
-    (the hopper's time-step study, docs/numerics.md "2026-12-20")."""
+def test_set_entries_replaces_a_line_or_appends(case_dir):
+    """A top-level entry the file gives once is replaced in place; one the
+    file does not give is appended; a value that does not read is
+    refused and nothing is written."""
     import os
-    from silofoam import foamdict, silomesh
-    tutorial_with(case_dir, "twoOrifice", "preset accurate;\n"
-                  "orificeCells 16;\nmaxDeltaT 0.00625;\n"
-                  "nOuterCorrectors 16;\n")
-    silomesh.write_case_dicts(case_dir)
-    ctrl = foamdict.read(os.path.join(case_dir, "system", "presetControls"))
-    assert ctrl["maxCo"] == 0.5 and ctrl["maxDeltaT"] == 0.00625
-    text = open(os.path.join(case_dir, "system", "presetControls")).read()
-    assert "preset accurate, orificeCells 16, nOuterCorrectors 16, " \
-        "maxDeltaT 0.00625" in text, text
-    pimple = foamdict.read(os.path.join(case_dir, "system",
-                                        "fvSolution"))["PIMPLE"]
-    assert pimple["nOuterCorrectors"] == 16
+    from silofoam import case as silofoam_case, foamdict
+    tutorial_with(case_dir, "twoOrifice", "preset accurate;\n")
+    path = os.path.join(case_dir, "system", "controlDict")
+    silofoam_case.set_entries(case_dir, "controlDict",
+                              {"endTime": 3, "maxCo": 0.3})
+    text = open(path).read()
+    assert len(re.findall(r"(?m)^endTime\s", text)) == 1
+    assert "\nendTime             3;" in text
+    assert text.rstrip().endswith("maxCo               0.3;")
+    d = foamdict.read(path)
+    assert d["endTime"] == 3 and d["maxCo"] == 0.3
+    with pytest.raises(foamdict.FoamDictError):
+        silofoam_case.set_entries(case_dir, "controlDict", {"maxCo": "{"})
+    assert open(path).read() == text
 
 
 @pytest.mark.parametrize("lines,scheme,n_outer", [
@@ -319,14 +318,21 @@ def test_time_step_override(case_dir):
     ("cellsAcross 128;\nscheme courant;\n", "courant", 4),
 ])
 def test_scheme_files(case_dir, lines, scheme, n_outer):
-    """silomesh writes the preset's (or the explicit scheme's) controls,
-    PIMPLE entries and numerics; the tutorials' dictionaries read them
-    through #include (foamdict follows it as OpenFOAM does)."""
+    """The preset's (or, with an explicit mesh, the scheme's: silofoam.case
+    set_scheme) controls, PIMPLE entries and numerics, as the tutorials'
+    dictionaries read them through #include (foamdict follows it as
+    OpenFOAM does)."""
     import os
-    from silofoam import foamdict, silomesh
-    tutorial_with(case_dir, "twoOrifice", lines)
-    silomesh.write_case_dicts(case_dir)
-    ctrl = foamdict.read(os.path.join(case_dir, "system", "presetControls"))
+    from silofoam import case as silofoam_case, foamdict, presets, silomesh
+    explicit = re.search(r"(?m)^scheme\s+(\w+);\n", lines)
+    tutorial_with(case_dir, "twoOrifice",
+                  lines.replace(explicit.group(0), "") if explicit else lines)
+    if explicit:
+        silofoam_case.set_scheme(case_dir, explicit.group(1))
+    silomesh.write_mesh_dicts(case_dir)
+    name = presets.check(case_dir, None)
+    assert presets.scheme(name) == scheme
+    ctrl = foamdict.read(os.path.join(case_dir, "system", "controlDict"))
     solution = foamdict.read(os.path.join(case_dir, "system", "fvSolution"))
     pimple = solution["PIMPLE"]
     gp = foamdict.read(os.path.join(case_dir, "constant",
@@ -389,6 +395,7 @@ def test_scheme_files(case_dir, lines, scheme, n_outer):
      ["grain viscosity relaxation 0.3 between outer iterations on a "
       "15-degree"]),
     ("harmonic", 32, 0.2, 32, 15, []),
+    ("harmonic", 32, 0.2, 32, 30, []),
 ])
 def test_hopper_warnings(case_dir, cap, outer, eta, cells, angle, warned):
     """silomesh warns a conical hopper of the eta cap, the viscosity
@@ -400,14 +407,14 @@ def test_hopper_warnings(case_dir, cap, outer, eta, cells, angle, warned):
     import os
     import shutil
     from conftest import ROOT
-    from silofoam import silomesh, sweep
+    from silofoam import case as silofoam_case, silomesh, sweep
     src = os.path.join(ROOT, "tutorials", "silo", "conicalHopper")
     for d in ("system", "constant"):
         shutil.copytree(os.path.join(src, d), os.path.join(case_dir, d))
     sweep.set_eta_max_cap(os.path.join(case_dir, "constant",
                                        "transportProperties"), cap)
-    sweep._edit(os.path.join(case_dir, "system", "siloDict"),
-                "nOuterCorrectors", str(outer))
+    silofoam_case.set_entries(case_dir, "fvSolution",
+                              {"PIMPLE": {"nOuterCorrectors": outer}})
     if eta is not None:
         sweep.set_relaxation(os.path.join(case_dir, "system", "fvSolution"),
                              eta)
@@ -427,26 +434,33 @@ def test_hopper_warnings(case_dir, cap, outer, eta, cells, angle, warned):
         assert line.startswith(start)
 
 
-@pytest.mark.parametrize("lines,ddt", [("", "full"),
-                                       ("ddtFluxCorrection none;\n", "none")])
-def test_hopper_numerics(case_dir, lines, ddt):
-    """A conical hopper's presetSchemes and presetSolution: the courant
-    scheme's entries with the exact wall traction and the full flux
-    correction in place of the scheme's none (docs/numerics.md
-    "2026-12-20"), or siloDict's ddtFluxCorrection where it gives one;
-    each entry once."""
+@pytest.mark.parametrize("tutorial,warned", [("conicalHopper", False),
+                                             ("cylinder", True)])
+def test_hopper_numerics(case_dir, tutorial, warned):
+    """A conical hopper's numerics: the courant scheme's entries with the
+    exact wall traction and the full flux correction in place of the
+    scheme's none (etc/caseDicts/conicalHopper, docs/numerics.md
+    "2026-12-20"), which the conicalHopper tutorial includes; a hopper
+    made from the cylinder without them is warned, and
+    silofoam.case.set_conical_hopper adds them."""
     import os
-    import re
-    from silofoam import foamdict, silomesh
-    tutorial_with(case_dir, "conicalHopper", "preset fast;\n" + lines)
-    silomesh.write_case_dicts(case_dir)
-    schemes = foamdict.read(os.path.join(case_dir, "system", "presetSchemes"))
-    assert schemes["viscousTranspose"] == {
+    from silofoam import case as silofoam_case, presets, silomesh
+    tutorial_with(case_dir, tutorial, "preset fast;\n")
+    if tutorial == "cylinder":
+        with open(os.path.join(case_dir, "system", "siloDict"), "a") as f:
+            f.write("hopperHalfAngle 30;\n")
+    geo = silomesh.write_mesh_dicts(case_dir)
+    lack = [line for line in silomesh.hopper_warnings(case_dir, geo)
+            if line.startswith("a conical hopper without its numerics")]
+    assert bool(lack) == warned
+    if warned:
+        silofoam_case.set_conical_hopper(case_dir)
+        assert not [line for line in silomesh.hopper_warnings(case_dir, geo)
+                    if line.startswith("a conical hopper without")]
+    own = presets.case_numerics(case_dir)
+    assert own["fvSchemes"]["viscousTranspose"] == {
         "type": "etaDifference", "wallTraction": "zero", "stabilisation": 1,
         "stabilisationFaces": "bulk"}
-    assert schemes["interpolationSchemes"]["interpolate(muEff)"] == [
+    assert own["fvSchemes"]["interpolationSchemes"]["interpolate(muEff)"] == [
         "grainHarmonic", "alpha.grains", 0.99]
-    path = os.path.join(case_dir, "system", "presetSolution")
-    assert foamdict.read(path)["ddtFluxCorrection"] == ddt
-    assert len(re.findall(r"(?m)^ddtFluxCorrection\s", open(path).read())) \
-        == 1
+    assert own["fvSolution"]["PIMPLE"]["ddtFluxCorrection"] == "full"

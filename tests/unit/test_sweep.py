@@ -86,18 +86,16 @@ def test_orifice_cells_sets_up_a_resolution_pair(tmp_path):
 
 
 def test_outer_iterations_set_up_cases(tmp_path):
-    """--outer-iterations N: siloDict nOuterCorrectors N beside the
-    preset, in the fvSolution silomesh writes, and a folder of its own
-    name; refused below 2 and with a viscous-limit preset."""
+    """--outer-iterations N: fvSolution PIMPLE nOuterCorrectors N over the
+    included preset's, and a folder of its own name; refused below 2 and
+    with a viscous-limit preset."""
     top = str(tmp_path / "hop")
     assert sweep.main(["hopper", "--values", "30", "--preset", "accurate",
                        "--orifice-cells", "24", "--outer-iterations", "16",
                        "--emit-slurm", "--dir", top]) == 0
     case = os.path.join(top, "hopperHalfAngle_30")
     silo = read(os.path.join(case, "system", "siloDict"))
-    assert silo["nOuterCorrectors"] == 16 and silo["orificeCells"] == 24
-    assert open(os.path.join(case, "system", "siloDict")).read().count(
-        "nOuterCorrectors") == 1
+    assert silo["orificeCells"] == 24 and "nOuterCorrectors" not in silo
     pimple = read(os.path.join(case, "system", "fvSolution"))["PIMPLE"]
     assert pimple["nOuterCorrectors"] == 16
     assert "--job-name=hopper_accurate_n24_outer16" in open(
@@ -110,21 +108,22 @@ def test_outer_iterations_set_up_cases(tmp_path):
 
 
 def test_max_delta_t_sets_up_cases(tmp_path, capsys):
-    """--max-delta-t DT: siloDict maxDeltaT DT beside the preset (once),
-    in the presetControls silomesh writes, and a folder suffix; refused
-    above the preset's own step and with a viscous-limit preset."""
+    """--max-delta-t DT: controlDict maxDeltaT DT over the included
+    preset's, and a folder suffix; refused above the preset's own step and
+    with a viscous-limit preset."""
     top = str(tmp_path / "hop")
     assert sweep.main(["hopper", "--values", "30", "--preset", "accurate",
                        "--orifice-cells", "16", "--outer-iterations", "8",
                        "--max-delta-t", "0.0125", "--emit-slurm",
                        "--dir", top]) == 0
     case = os.path.join(top, "hopperHalfAngle_30")
-    silo = read(os.path.join(case, "system", "siloDict"))
-    assert silo["maxDeltaT"] == 0.0125 and silo["nOuterCorrectors"] == 8
-    assert open(os.path.join(case, "system", "siloDict")).read().count(
-        "maxDeltaT") == 1
-    ctrl = read(os.path.join(case, "system", "presetControls"))
-    assert ctrl["maxDeltaT"] == 0.0125
+    from silofoam import presets
+    assert ("controlDict", "maxDeltaT", 0.0125, 0.025) in presets.changed(
+        case, "accurate")
+    assert read(os.path.join(case, "system", "controlDict"))[
+        "maxDeltaT"] == 0.0125
+    assert read(os.path.join(case, "system", "fvSolution"))["PIMPLE"][
+        "nOuterCorrectors"] == 8
     assert "--job-name=hopper_accurate_n16_outer8_dt0.0125" in open(
         os.path.join(top, "slurm.sh")).read()
     for bad, why in ((["--preset", "accurate", "--max-delta-t", "0.05"],
@@ -373,23 +372,19 @@ def test_outer_tolerance_option(tmp_path):
 
 
 def test_ddt_flux_correction_option(tmp_path, capsys):
-    """--ddt-flux-correction X: siloDict ddtFluxCorrection X (once), which
-    silomesh writes to presetSolution in place of the hopper's full, and
-    a folder suffix; a value outside the three is refused."""
+    """--ddt-flux-correction X: fvSolution PIMPLE ddtFluxCorrection X in
+    place of the hopper's full, and a folder suffix; a value outside the
+    three is refused."""
     top = str(tmp_path / "hop")
     assert sweep.main(["hopper", "--values", "30", "--preset", "fast",
                        "--ddt-flux-correction", "none", "--emit-slurm",
                        "--dir", top]) == 0
     case = os.path.join(top, "hopperHalfAngle_30")
-    silo_text = open(os.path.join(case, "system", "siloDict")).read()
-    assert len(re.findall(r"(?m)^\s*ddtFluxCorrection\s", silo_text)) == 1
-    assert read(os.path.join(case, "system",
-                             "siloDict"))["ddtFluxCorrection"] == "none"
-    from silofoam import silomesh
-    geo = silomesh.read_silo_dict(case)
-    solution = silomesh.preset_solution(geo.controls, hopper=True)
-    assert re.findall(r"(?m)^ddtFluxCorrection\s.*$", solution) == [
-        "ddtFluxCorrection none;"]
+    assert read(os.path.join(case, "system", "fvSolution"))["PIMPLE"][
+        "ddtFluxCorrection"] == "none"
+    from silofoam import presets
+    assert ("fvSolution", "PIMPLE/ddtFluxCorrection", "none", "none") \
+        not in presets.changed(case, "fast")
     assert "--job-name=hopper_ddtnone" in open(
         os.path.join(top, "slurm.sh")).read()
     with pytest.raises(SystemExit):

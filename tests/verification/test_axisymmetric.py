@@ -48,7 +48,7 @@ from foamcase import (read_internal_scalar, read_internal_vector, run,
                       write_dict)
 from silocase import edit
 from unit.test_rheometer import make_rheometer_case
-from silofoam import silomesh
+from silofoam import case as silofoam_case, presets, silomesh
 
 A = 0.8         # stretch rate
 P = 10.0        # pressure: I = sqrt(3) A / sqrt(P) = 0.44, below the cap
@@ -263,6 +263,7 @@ def hopper_case(case, angle, extra=""):
                       text)
     with open(path, "w") as f:
         f.write(text + "hopperHalfAngle %s;\n%s" % (angle, extra))
+    silofoam_case.set_conical_hopper(case)
 
 
 def fill_to(case, end):
@@ -344,7 +345,7 @@ def test_conical_hopper_refusals(case_dir, edits, texts):
     if key == "orificeWidth":       # 16 cells across: dx_o below the bulk
         text = re.sub(r"(?m)^preset\s+[^;]+;", "orificeCells 16;\n"
                       "bulkCellSize 3.125;\nrefinementMargin 9.375;\n"
-                      "expansionRatio 1.15;\nscheme converged;", text)
+                      "expansionRatio 1.15;", text)
     with open(path, "w") as f:
         f.write(text)
     with pytest.raises(silomesh.GeometryError) as err:
@@ -374,7 +375,7 @@ def test_hopper_mesh_needs_a_hopper(case_dir):
 
 #: Q_hat of the 30-degree hopper on the gmsh mesh, converged8 preset,
 #: t = 0.5 ... 1.5 from rest (the start-up; measured here 2026-12-20 with
-#: this solver and the full flux correction silomesh writes for hoppers;
+#: this solver and the full flux correction of a hopper's numerics;
 #: 80.97 with the converged scheme's standard one)
 HOPPER_START_Q = 82.36
 
@@ -383,9 +384,9 @@ HOPPER_START_Q = 82.36
 def test_conical_hopper_wall_traction(case_dir, traction):
     """The 30-degree hopper on the gmsh mesh (the mesh these facts were
     measured on) at the converged8 preset, t = 0 ... 1.5: with the
-    exact (zero) transpose traction on its walls, which silomesh writes
-    for hopper meshes, it runs with alpha in [0, 1] to 1e-5 (measured
-    3e-6, MULES) and the grain
+    exact (zero) transpose traction on its walls, which a hopper case
+    includes (etc/caseDicts/conicalHopper), it runs with alpha in [0, 1]
+    to 1e-5 (measured 3e-6, MULES) and the grain
     mass balance closed to 1e-6 and Q_hat within 1 % of the reference
     measured with this solver; with the extrapolated cell gradient
     (viscousTranspose wallTraction cellGradient) the guard stops it at a cell next to
@@ -395,14 +396,11 @@ def test_conical_hopper_wall_traction(case_dir, traction):
     hopper_case(case, 30, "hopperMesh gmsh;\n")
     run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
         log="log.silomesh")
-    numerics = os.path.join(case, "system", "presetSchemes")
-    with open(numerics) as f:
-        text = f.read()
-    assert re.search(r"(?m)^\s*wallTraction\s+zero;", text)
+    numerics = presets.case_numerics(case)["fvSchemes"]
+    assert numerics["viscousTranspose"]["wallTraction"] == "zero"
     if traction != "zero":
-        with open(numerics, "w") as f:
-            f.write(re.sub(r"(?m)^(\s*wallTraction\s+)zero;",
-                           r"\g<1>%s;" % traction, text))
+        silofoam_case.set_entries(case, "fvSchemes", {
+            "viscousTranspose": {"wallTraction": traction}})
     fill_to(case, 1.5)
     if traction == "zero":
         run("granularInterFoam", case, log="log.granularInterFoam")
@@ -448,7 +446,7 @@ def test_structured_hopper_passes_the_start(case_dir, angle, capsys):
     from silofoam import flowrate
     case = os.path.join(case_dir, "hopper")
     hopper_case(case, angle)
-    edit(case, "system/siloDict", r"(?m)^preset\s+[^;]+;", "preset accurate;")
+    silofoam_case.set_preset(case, "accurate")
     run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
         log="log.silomesh")
     fill_to(case, 1)

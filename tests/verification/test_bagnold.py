@@ -31,7 +31,7 @@ import pytest
 from conftest import MEDIUM
 from foamcase import block_box, read_internal_scalar, read_internal_vector
 from foamcase import run, write_dict
-from silofoam import silomesh
+from silofoam import presets
 from solvercase import control, fill_fields, schemes, write_common
 
 TAN_THETA = 0.8
@@ -50,13 +50,14 @@ def bagnold(y, c=MEDIUM, tan=TAN_THETA, h=H_GRAIN):
     return u, p
 
 
-#: The courant scheme's coupling and transpose term, as the presets write
-#: them: converged steps without the time-derivative flux correction
-COURANT_PIMPLE = dict(silomesh.SCHEMES["courant"]["solution"])
-COURANT_TRANSPOSE = dict(silomesh.SCHEMES["courant"]["viscousTranspose"])
+#: The courant scheme's coupling and transpose term, as the presets give
+#: them (etc/caseDicts/schemes/courant): converged steps without the
+#: time-derivative flux correction
+COURANT_PIMPLE = presets.numerics("fast")["fvSolution"]["PIMPLE"]
+COURANT_TRANSPOSE = presets.numerics("fast")["fvSchemes"]["viscousTranspose"]
 #: fvSchemes interpolate(muEff) of the two face viscosities
 FACE_VISCOSITY = {"linear": "linear",
-                  "harmonic": silomesh.SCHEMES["courant"]["faceViscosity"]}
+                  "harmonic": presets.face_viscosity("fast")}
 #: The courant scheme's fvSchemes
 COURANT_SCHEMES = schemes(FACE_VISCOSITY["harmonic"], COURANT_TRANSPOSE)
 

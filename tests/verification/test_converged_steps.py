@@ -22,15 +22,15 @@ import re
 import pytest
 
 from foamcase import run
-from silofoam import silomesh
+from silofoam import case as silofoam_case, presets
 from solvercase import schemes
 from verification.test_column_at_rest import make_column, run_column
 
 #: fvSchemes interpolate(muEff) of the two face viscosities
 FACE = {"linear": "linear",
-        "harmonic": silomesh.SCHEMES["converged"]["faceViscosity"]}
-#: presetSchemes' entry that makes the face viscosity linear
-LINEAR_FACE = "interpolationSchemes { interpolate(muEff) linear; }\n"
+        "harmonic": presets.face_viscosity("converged8")}
+#: the fvSchemes entry that makes the face viscosity linear
+LINEAR_FACE = {"interpolationSchemes": {"interpolate(muEff)": "linear"}}
 
 CONVERGED = {"consistent": "yes", "nOuterCorrectors": 4,
              # U's normalised residual of a column at rest is noise at
@@ -140,17 +140,16 @@ def test_courant_scheme_beyond_the_viscous_limit(traction):
     iterations logged.  With the extrapolated cell-gradient traction
     (wallTraction cellGradient, the converged presets' own) the guard
     stops the same run (measured at t = 0.51, in a floor cell)."""
-    from silocase import edit, silo_case
+    from silocase import silo_case
     case = silo_case("test_converged_steps", "courant_" + traction,
                      preset="fast",
                      control={"endTime": 1.5, "writeInterval": 1.5})
-    edit(case, "system/presetControls", r"(?m)^maxDeltaT\s+[^;]+;",
-         "maxDeltaT 0.025;")
-    numerics = open(os.path.join(case, "system", "presetSchemes")).read()
-    assert re.search(r"(?m)^\s*wallTraction\s+zero;", numerics)
+    silofoam_case.set_entries(case, "controlDict", {"maxDeltaT": 0.025})
+    numerics = presets.case_numerics(case)["fvSchemes"]
+    assert numerics["viscousTranspose"]["wallTraction"] == "zero"
     if traction != "zero":
-        edit(case, "system/presetSchemes", r"(?m)^(\s*wallTraction)\s+zero;",
-             r"\1 %s;" % traction)
+        silofoam_case.set_entries(case, "fvSchemes", {
+            "viscousTranspose": {"wallTraction": traction}})
     code, out = run("granularInterFoam", case, log="log.granularInterFoam",
                     check=False)
     steps = [float(t) for t in re.findall(r"(?m)^deltaT = (\S+)", out)]
@@ -192,8 +191,7 @@ def test_courant_scheme_reaches_the_dt_limit_on_the_coarse_silo():
     case = silo_case("test_converged_steps", "coarse_courant", cells=96,
                      scheme="courant",
                      control={"endTime": 16, "writeInterval": 16})
-    with open(os.path.join(case, "system", "presetSchemes"), "a") as f:
-        f.write(LINEAR_FACE)
+    silofoam_case.set_entries(case, "fvSchemes", LINEAR_FACE)
     out = run("granularInterFoam", case, log="log.granularInterFoam")[1]
     res, _ = flowrate.analyse(case, ["outletLeft", "outletRight"],
                               t_skip=8.0)
@@ -225,11 +223,9 @@ def test_bulk_stabilisation_keeps_the_air_calm():
                      scheme="courant",
                      control={"endTime": 4, "writeInterval": 4,
                               "writeFormat": "ascii"})
-    numerics = os.path.join(case, "system", "presetSchemes")
-    assert re.search(r"(?m)^\s*stabilisationFaces\s+bulk;",
-                     open(numerics).read())
-    with open(numerics, "a") as f:
-        f.write(LINEAR_FACE)
+    numerics = presets.case_numerics(case)["fvSchemes"]
+    assert numerics["viscousTranspose"]["stabilisationFaces"] == "bulk"
+    silofoam_case.set_entries(case, "fvSchemes", LINEAR_FACE)
     out = run("granularInterFoam", case, log="log.granularInterFoam")[1]
     assert "stabilisationFaces bulk" in out
     run("postProcess -func writeCellCentres -time 4", case,

@@ -28,10 +28,10 @@ runs on the cores).
 """
 
 import os
-import re
 
 from foamcase import run
 from silocase import edit
+from silofoam import case as silofoam_case, presets
 from verification.test_axisymmetric import fill_to, hopper_case
 
 
@@ -40,16 +40,16 @@ def flow_rate(case, dt, correction, start=3.0, end=4.0):
     end with the largest step dt and ddtFluxCorrection correction."""
     from silofoam import flowrate
     hopper_case(case, 30)
-    edit(case, "system/siloDict", r"(?m)^preset\s+[^;]+;",
-         "preset fast;\nnOuterCorrectors 8;\nmaxDeltaT %r;\n"
-         "ddtFluxCorrection %s;" % (dt, correction))
+    silofoam_case.set_preset(case, "fast")
+    silofoam_case.set_entries(case, "fvSolution", {"PIMPLE": {
+        "nOuterCorrectors": 8, "ddtFluxCorrection": correction}})
+    silofoam_case.set_entries(case, "controlDict", {"maxDeltaT": dt})
     edit(case, "constant/transportProperties", r"(?m)^(\s*etaMax\s+[^;]+;)",
          r"\1\n        etaMaxCap   harmonic;")
     run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
         log="log.silomesh")
-    with open(os.path.join(case, "system", "presetSolution")) as f:
-        assert re.search(r"(?m)^ddtFluxCorrection\s+%s;" % correction,
-                         f.read())
+    assert presets.case_numerics(case)["fvSolution"]["PIMPLE"][
+        "ddtFluxCorrection"] == correction
     fill_to(case, end)
     run("granularInterFoam", case, log="log.granularInterFoam")
     res, _ = flowrate.analyse(case, ["outlet"], t_skip=start)

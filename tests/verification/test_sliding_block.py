@@ -22,7 +22,7 @@ by 2 t_stop (the lagged 1/|u| makes the implicit block stop late when
 a dt is not small against u: measured 0.27 U0 left at t_stop, 3e-4 U0 at
 2 t_stop).
 Both run with the viscous-limit scheme's coupling (PISO) and with the
-courant scheme's (SIMPLEC, 4 outer iterations, silomesh.SCHEMES), whose
+courant scheme's (SIMPLEC, 4 outer iterations, etc/caseDicts/schemes), whose
 outer iterations re-evaluate the lagged 1/|u|: measured, the error at
 t_stop/4000 falls from 1.6e-3 to 7.5e-5 U0, and at t_stop/4 the block
 has 1e-4 U0 left at 1.25 t_stop, against 0.14 U0 with PISO.

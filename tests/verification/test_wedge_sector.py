@@ -38,7 +38,7 @@ import pytest
 from conftest import ROOT
 from foamcase import read_internal_scalar, read_internal_vector, run
 from ogrid import quarter_block_mesh
-from silofoam import flowrate, silomesh
+from silofoam import case as silofoam_case, flowrate, silomesh
 
 R, RO, H, FILL, DX, END = 6.0, 3.0, 24.0, 21.75, 0.75, 3
 
@@ -52,10 +52,11 @@ def make_case(path, mesh):
                        ("fillHeight", FILL), ("orificeWidth", 2 * RO)):
         text = re.sub(r"(?m)^%s\s+[^;]+;" % key, "%s %g;" % (key, value),
                       text)
-    text = re.sub(r"(?m)^preset\s+[^;]+;", "cellsAcross %d;\nscheme "
-                  "converged;" % round(2 * R / DX), text)
+    text = re.sub(r"(?m)^preset\s+[^;]+;", "cellsAcross %d;"
+                  % round(2 * R / DX), text)
     with open(silo, "w") as f:
         f.write(text)
+    silofoam_case.set_scheme(path, "converged")
     run("/usr/bin/python3 -m silofoam.silomesh .", path, log="log.silomesh")
     if mesh == "quarter":
         with open(os.path.join(path, "system", "blockMeshDict"), "w") as f:
