@@ -10,7 +10,7 @@ run: every configuration of CONFIGS that has no result yet, serial,
 from an empty case: silomesh, blockMesh, setFields, granularInterFoam and
 siloFlowRate, all inside the timed wall time (benchmarks/_work/
 accuracy_per_second/<silo>/<name>).  Each result is kept in
-benchmarks/results/accuracy_per_second.json (tracked, with the session
+benchmarks/results/accuracy_per_second.json (tracked, with the day
 that measured it), so the table is rebuilt without rerunning; delete an
 entry there to measure it again.
 table: collects Q_hat, wall time, steps and cells, the error against the
@@ -58,9 +58,10 @@ RESULTS = os.path.join(ROOT, "benchmarks", "results",
                        "accuracy_per_second.json")
 OUT = os.path.join(ROOT, "docs")
 END, SKIP = 16.0, 8.0
-#: the development session a new result is recorded under (the table shows
-#: it: wall times from different sessions had different machine loads)
-SESSION = 13
+#: the day a new result is recorded under (the table shows it: wall times
+#: measured on different days had different machine loads); the kept rows
+#: name the commit of their batch beside the date
+MEASURED_ON = time.strftime("%Y-%m-%d")
 
 GRADED = "bulkCellSize 3.125;\nrefinementMargin 9.375;\nexpansionRatio 1.15;\n"
 
@@ -193,7 +194,7 @@ def run_case(case, orifices, name):
                           open(os.path.join(case, "log.blockMesh")).read())
                 .group(1))
     result = {"name": name, "orifices": orifices, "Q_hat": fr["Q_hat"],
-              "session": SESSION,
+              "measured": MEASURED_ON,
               "steady": fr["steady"], "wall_s": round(wall, 1),
               "steps": len(re.findall(r"(?m)^Time = ", log)),
               "cells": cells}
@@ -263,9 +264,10 @@ def table(args):
              "the empty case to the number (mesh, fill, run, fit). Error "
              "against the grid limit Q₀ (docs/accuracy.md). **Bold**: on "
              "the front (no other point is both faster and more accurate). "
-             "Session: the development session that measured the row; the "
-             "machine's load differed between sessions (about 1.4× in the "
-             "fast preset's time), so compare wall times within a session."
+             "Measured: the day (and the commit of the batch) that measured "
+             "the row; the machine's load differed between batches (about "
+             "1.4× in the fast preset's time), so compare wall times within "
+             "a batch."
              % (END, SKIP), ""]
     summary = {}
     for orifices, silo in SILOS.items():
@@ -278,7 +280,7 @@ def table(args):
         best = front(mine)
         lines += ["## %s (Q₀ = %.1f ± %.1f)" % (silo, Q0, dQ0), "",
                   "| configuration | cells | steps | Q̂ | error | wall s "
-                  "| session |", "|---|---|---|---|---|---|---|"]
+                  "| measured |", "|---|---|---|---|---|---|---|"]
         for r in sorted(mine, key=lambda r: r["wall_s"]):
             label = CONFIGS[r["name"]][1]
             if r["name"] in best:
@@ -286,7 +288,7 @@ def table(args):
             lines.append("| %s | %d | %d | %.2f | %.1f %% | %.0f | %s |"
                          % (label, r["cells"], r["steps"], r["Q_hat"],
                             100 * r["error"], r["wall_s"],
-                            r.get("session", "")))
+                            r.get("measured", "")))
         lines.append("")
         summary[silo] = mine
     with open(os.path.join(OUT, "accuracy-per-second.md"), "w") as f:

@@ -40,7 +40,7 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 
 import numpy as np
 
-from accuracy_per_second import SESSION, prepare, run_logged  # the same steps
+from accuracy_per_second import MEASURED_ON, prepare, run_logged  # the same steps
 from silofoam import presets  # noqa: E402 (accuracy_per_second's path)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -84,7 +84,7 @@ def run_case(name):
     run_logged(["setFields"], case, "log.setFields")
     base = {"name": name, "N": n, "scheme": scheme, "maxViscousNo": visc,
             "maxCo": float(controls["maxCo"]),
-            "maxDeltaT": float(controls["maxDeltaT"]), "session": SESSION}
+            "maxDeltaT": float(controls["maxDeltaT"]), "measured": MEASURED_ON}
     try:
         run_logged(["granularInterFoam"], case, "log.granularInterFoam")
     except RuntimeError:
@@ -181,29 +181,29 @@ def table(args):
              "benchmarks/results/converged_steps.json)." % (END, SKIP), "",
              "| configuration | N | Δt control | steps | outer iterations "
              "per step | Q̂ | wall s | wall per outer iteration, ms | "
-             "runs at a time | session |",
+             "runs at a time | measured |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for name in CONFIGS:
         r = res.get(name)
         if not r:
             continue
-        # sessions before 12 recorded neither the session nor maxCo (0.5)
+        # rows before 2026-12-19 recorded neither the date nor maxCo (0.5)
         control = ("maxViscousNo %g" % r["maxViscousNo"]
                    if r["maxViscousNo"] else "maxCo %g, maxDeltaT %g"
                    % (r.get("maxCo", 0.5), r.get("maxDeltaT", 0.025)))
-        session = r.get("session", 11)
+        measured = r.get("measured", "2026-12-18 (b8e0cc4)")
         if "failed" in r:
             lines.append("| %s | %d | %s | | | %s | %s | | %s | %s |"
                          % (name, r["N"], control, r["failed"],
                             "%.0f" % r["wall_s"] if r["wall_s"] else "",
-                            r.get("jobs", ""), session))
+                            r.get("jobs", ""), measured))
             continue
         per = 1000 * r["wall_s"] / (r["steps"] * r["outer_per_step"])
         lines.append("| %s | %d | %s | %d | %.1f | %.2f | %.0f | %.1f | %s "
                      "| %s |" % (name, r["N"], control, r["steps"],
                                  r["outer_per_step"], r["Q_hat"],
                                  r["wall_s"], per, r.get("jobs", ""),
-                                 session))
+                                 measured))
     lines += ["", "## Against the targets", ""]
     ok = {k: r for k, r in res.items() if "failed" not in r}
     observed = None                     # the order of the 3-level series
