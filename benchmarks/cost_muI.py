@@ -33,6 +33,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "python"))
+from silofoam import case as silocase  # noqa: E402
 
 
 def sh(cmd, cwd):
@@ -68,9 +69,8 @@ def prepare(case, cells, steps, dt, solver, nu=100):
         edit(os.path.join(case, "constant", "transportProperties"),
              r"transportModel\s+muI;.*?muICoeffs\s*\{[^}]*\}",
              "transportModel Newtonian;\n    rho 1;\n    nu %r;" % nu)
-        edit(os.path.join(case, "system", "fvSchemes"),
-             r"div\(etaGradUT\)[^;]*;",
-             "div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;")
+        silocase.set_entries(case, "fvSchemes", {"divSchemes": {
+            "div(((rho*nuEff)*dev2(T(grad(U)))))": "Gauss linear"}})
         os.remove(os.path.join(case, "constant", "granularProperties"))
     sh("/usr/bin/python3 -m silofoam.silomesh .", case)
     sh("blockMesh", case)

@@ -127,12 +127,9 @@ open(p, "w").write(s)
 EOF
         ;;
     uncorrected)
-        [ "$(grep -c "^ *default  *\(Gauss linear \)\?corrected;" \
-            system/fvSchemes)" = 2 ] \
-            || { echo "$script: no corrected laplacian and snGrad" >&2
-                 exit 1; }
-        sed -i "s/^\( *default  *\(Gauss linear \)\?\)corrected;/\1uncorrected;/" \
-            system/fvSchemes ;;
+        set_numeric fvSchemes laplacianSchemes/default \
+            "Gauss linear uncorrected"
+        set_numeric fvSchemes snGradSchemes/default uncorrected ;;
     notranspose) set_numeric fvSchemes viscousTranspose/type none ;;
     *) echo "$script: unknown variant $v" >&2; exit 2 ;;
     esac

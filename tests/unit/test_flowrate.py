@@ -164,19 +164,22 @@ def test_accurate_preset_is_measured_with_its_outer_iterations(
     ("system/fvSolution", "PIMPLE\n{\n",
      "PIMPLE\n{\n    nOuterCorrectors 3;\n",
      "fvSolution PIMPLE/nOuterCorrectors = 3, not the preset's 8"),
-    ("system/fvSchemes", "    default         linear;\n",
-     "    default         linear;\n    interpolate(muEff) linear;\n",
+    ("system/fvSchemes", 'etc/caseDicts/silo/fvSchemes"\n',
+     'etc/caseDicts/silo/fvSchemes"\n'
+     "interpolationSchemes { interpolate(muEff) linear; }\n",
      "interpolationSchemes/interpolate(muEff) = linear, not the preset's "
      "['grainHarmonic', 'alpha.grains', 0.99]"),
-    ("system/fvSchemes", "snGradSchemes",
-     "viscousTranspose { stabilisationFaces all; }\nsnGradSchemes",
+    ("system/fvSchemes", 'etc/caseDicts/silo/fvSchemes"\n',
+     'etc/caseDicts/silo/fvSchemes"\n'
+     "viscousTranspose { stabilisationFaces all; }\n",
      "viscousTranspose/stabilisationFaces = all"),
     ("system/fvSolution", "PIMPLE\n{\n",
      "PIMPLE\n{\n    ddtFluxCorrection standard;\n",
      "PIMPLE/ddtFluxCorrection = standard"),
-    ("system/fvSolution", "    p_rghFinal\n",
-     "    UFinal { solver PBiCGStab; preconditioner DILU; tolerance 1e-9; "
-     "relTol 0; }\n    p_rghFinal\n",
+    ("system/fvSolution", 'etc/caseDicts/silo/fvSolution"\n',
+     'etc/caseDicts/silo/fvSolution"\n'
+     "solvers { UFinal { solver PBiCGStab; preconditioner DILU; "
+     "tolerance 1e-9; relTol 0; } }\n",
      "solvers/UFinal/tolerance = 1e-09"),
 ])
 def test_changed_case_is_not_measured(tmp_path, file, old, new, why):
