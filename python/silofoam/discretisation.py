@@ -130,10 +130,18 @@ def _why_not(case):
 def measured_error(case):
     """{'relative', 'Q0', 'Q0_error', 'preset', 'source'} for a measured
     silo, or {'relative': None, 'note': why it is not measured}."""
+    from . import converge
+    est = converge.load(case)           # the case's own estimate first
+    if est is not None and "relative" in est:
+        return {"relative": est["relative"], "Q0": est["Q0"],
+                "band": est["band"], "estimate": est["note"],
+                "source": "siloConverge, %s" % converge.RESULT}
     why = _why_not(case)
     if why is not None:
         return {"relative": None,
-                "note": "not measured for this case (%s)" % why}
+                "note": "not measured for this case (%s); siloConverge "
+                        "CASE runs it at three resolutions for an "
+                        "estimate" % why}
     silo = read(os.path.join(case, "system", "siloDict"))
     n, preset = silo["nOrifices"], silo["preset"]
     _, rel, q0, dq0 = MEASURED[(n, preset)]
@@ -145,6 +153,11 @@ def describe(err):
     """One line for the text output and the plot."""
     if err["relative"] is None:
         return "discretisation error: " + err["note"]
+    if "band" in err:
+        return ("discretisation error %+.1f %% against the grid limit %.2f "
+                "(band %.2f ... %.2f; %s; %s)"
+                % (100 * err["relative"], err["Q0"], err["band"][0],
+                   err["band"][1], err["estimate"], err["source"]))
     return ("discretisation error %+.1f %% against the grid limit "
             "%.1f ± %.1f (preset %s, %s)"
             % (100 * err["relative"], err["Q0"], err["Q0_error"],
