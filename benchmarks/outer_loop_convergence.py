@@ -27,6 +27,7 @@ shows them flat.
     benchmarks/outer_loop_convergence.py                # fast, t = 0 ... 8
     benchmarks/outer_loop_convergence.py --preset accurate --end 10 --from 6
     benchmarks/outer_loop_convergence.py --smoke        # a few steps
+    benchmarks/outer_loop_convergence.py --only Newton  # some variants
 
 Writes benchmarks/results/outer_loop_convergence.md (not with --smoke)
 and prints the table.  Runs one variant at a time (--jobs N: N at once;
@@ -67,6 +68,12 @@ VARIANTS = [
                              "--eta-max-cap", "smooth"]),
     ("16, etaMaxCap smooth", ["--outer-iterations", "16",
                               "--eta-max-cap", "smooth"]),
+    ("8, Newton update (w <= 10)", ["--outer-iterations", "8",
+                                    "--viscosity-newton", "10"]),
+    ("16, Newton update (w <= 10)", ["--outer-iterations", "16",
+                                     "--viscosity-newton", "10"]),
+    ("16, Newton update (w <= 3)", ["--outer-iterations", "16",
+                                    "--viscosity-newton", "3"]),
 ]
 SMOKE_VARIANTS = [VARIANTS[0], VARIANTS[4]]
 
@@ -147,8 +154,15 @@ def main(argv=None):
     ap.add_argument("--smoke", action="store_true")
     ap.add_argument("--jobs", type=int, default=1,
                     help="variants run at once")
+    ap.add_argument("--only", default=None, metavar="TEXT",
+                    help="the variants whose label contains TEXT (the table "
+                    "is printed, not written)")
     a = ap.parse_args(argv)
     variants = VARIANTS
+    if a.only:
+        variants = [v for v in VARIANTS if a.only in v[0]]
+        if not variants:
+            ap.error("--only %r: no variant's label has it" % a.only)
     if a.smoke:
         a.end, a.t_from, variants = 0.3, 0.1, SMOKE_VARIANTS
     top = os.path.join(HERE, "_work", "outer_loop_convergence_" + a.preset
@@ -160,7 +174,7 @@ def main(argv=None):
                              variants))
     text = table(rows, a)
     print(text)
-    if not a.smoke:
+    if not a.smoke and not a.only:
         out = os.path.join(HERE, "results", "outer_loop_convergence.md")
         with open(out, "w") as f:
             f.write("# The outer loop's last iteration, preset %s\n\n"

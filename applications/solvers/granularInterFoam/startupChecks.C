@@ -44,7 +44,8 @@ void checkEntry
 const range counts(range::closed(1, 1000));
 
 //- Keywords of fvSolution PIMPLE: OpenFOAM's pimpleControl and interFoam's,
-//  and granularInterFoam's ddtFluxCorrection (ddtFluxCorrection.H)
+//  granularInterFoam's ddtFluxCorrection (ddtFluxCorrection.H) and the
+//  grain viscosity's update (viscosityNewtonUpdate.H)
 const Foam::wordList pimpleKeywords
 ({
     "momentumPredictor", "nOuterCorrectors", "nCorrectors",
@@ -53,7 +54,7 @@ const Foam::wordList pimpleKeywords
     "outerCorrectorResidualControl", "pRefCell", "pRefValue", "pRefPoint",
     "correctPhi", "checkMeshCourantNo", "moveMeshOuterCorrectors",
     "maxCo", "rDeltaTSmoothingCoeff", "rDeltaTDampingCoeff",
-    "ddtFluxCorrection"
+    "ddtFluxCorrection", "viscosityUpdate", "viscosityNewtonMaxFactor"
 });
 
 //- Keywords of fvSchemes: OpenFOAM's, and the viscous transpose term's

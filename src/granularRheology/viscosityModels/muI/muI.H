@@ -35,7 +35,9 @@ Description
 
     fvSolution's relaxationFactors/fields entry nu1 relaxes the viscosity
     between outer iterations (viscosityRelaxation.H; a conical hopper
-    needs it: docs/numerics.md "2026-12-21").
+    needs it: docs/numerics.md "2026-12-21"); fvSolution PIMPLE
+    viscosityUpdate newton instead extrapolates it by the local stress
+    exponent (viscosityNewtonUpdate.H).
 
 Usage
     In constant/transportProperties:
@@ -130,6 +132,11 @@ public:
 
         //- Fraction of grain cells at the cap at the last correct()
         scalar cappedFraction() const { return cappedFraction_; }
+
+        //- Update nu: Picard (relaxed by relaxationFactors nu1), or with
+        //  PIMPLE viscosityUpdate newton the Picard update extrapolated
+        //  by the local stress exponent (viscosityNewtonUpdate.H)
+        virtual void correct();
 };
 
 
