@@ -27,7 +27,7 @@ shows them flat.
     benchmarks/outer_loop_convergence.py                # fast, t = 0 ... 8
     benchmarks/outer_loop_convergence.py --preset accurate --end 10 --from 6
     benchmarks/outer_loop_convergence.py --smoke        # a few steps
-    benchmarks/outer_loop_convergence.py --only Newton  # some variants
+    benchmarks/outer_loop_convergence.py --only smooth  # some variants
 
 Writes benchmarks/results/outer_loop_convergence.md (not with --smoke)
 and prints the table.  Runs one variant at a time (--jobs N: N at once;
@@ -68,12 +68,6 @@ VARIANTS = [
                              "--eta-max-cap", "smooth"]),
     ("16, etaMaxCap smooth", ["--outer-iterations", "16",
                               "--eta-max-cap", "smooth"]),
-    ("8, Newton update (w <= 10)", ["--outer-iterations", "8",
-                                    "--viscosity-newton", "10"]),
-    ("16, Newton update (w <= 10)", ["--outer-iterations", "16",
-                                     "--viscosity-newton", "10"]),
-    ("16, Newton update (w <= 3)", ["--outer-iterations", "16",
-                                    "--viscosity-newton", "3"]),
 ]
 SMOKE_VARIANTS = [VARIANTS[0], VARIANTS[4]]
 

@@ -187,9 +187,6 @@ def make_case(case, tutorial, key, value, args):
                           "orificeCells    %d;" % (args.preset,
                                                    args.orifice_cells))
     pimple = {}
-    if getattr(args, "viscosity_newton", None) is not None:
-        pimple.update(viscosityUpdate="newton",
-                      viscosityNewtonMaxFactor=args.viscosity_newton)
     if args.outer_iterations is not None:
         pimple["nOuterCorrectors"] = args.outer_iterations
     if args.ddt_flux_correction is not None:
@@ -506,11 +503,6 @@ def main(argv=None):
                     "instead of the scheme's (fvSolution PIMPLE "
                     "ddtFluxCorrection; "
                     "a conical hopper's is full)")
-    ap.add_argument("--viscosity-newton", type=float, default=None,
-                    metavar="F", help="fvSolution PIMPLE viscosityUpdate "
-                    "newton with viscosityNewtonMaxFactor F (in [1, 1000]): "
-                    "the viscosity's Picard update extrapolated by the local "
-                    "stress exponent (folder suffix _newton<F>)")
     ap.add_argument("--outer-tolerance", type=float, nargs=2, default=None,
                     metavar=("U_TOL", "ETA_TOL"),
                     help="outer iterations to a tolerance: fvSolution PIMPLE "
@@ -598,11 +590,6 @@ def main(argv=None):
                      "viscousLimit (one PISO iteration per step); use a "
                      "courant or converged preset" % a.preset)
         name += "_outer%d" % a.outer_iterations
-    if a.viscosity_newton is not None:
-        if not 1 <= a.viscosity_newton <= 1000:
-            ap.error("--viscosity-newton %g: must lie in [1, 1000]"
-                     % a.viscosity_newton)
-        name += "_newton%g" % a.viscosity_newton
     if a.outer_tolerance is not None:
         if a.outer_iterations is None:
             ap.error("--outer-tolerance needs --outer-iterations (the most "

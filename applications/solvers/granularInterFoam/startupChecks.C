@@ -44,8 +44,7 @@ void checkEntry
 const range counts(range::closed(1, 1000));
 
 //- Keywords of fvSolution PIMPLE: OpenFOAM's pimpleControl and interFoam's,
-//  granularInterFoam's ddtFluxCorrection (ddtFluxCorrection.H) and the
-//  grain viscosity's update (viscosityNewtonUpdate.H)
+//  and granularInterFoam's ddtFluxCorrection (ddtFluxCorrection.H)
 const Foam::wordList pimpleKeywords
 ({
     "momentumPredictor", "nOuterCorrectors", "nCorrectors",
@@ -54,7 +53,7 @@ const Foam::wordList pimpleKeywords
     "outerCorrectorResidualControl", "pRefCell", "pRefValue", "pRefPoint",
     "correctPhi", "checkMeshCourantNo", "moveMeshOuterCorrectors",
     "maxCo", "rDeltaTSmoothingCoeff", "rDeltaTDampingCoeff",
-    "ddtFluxCorrection", "viscosityUpdate", "viscosityNewtonMaxFactor"
+    "ddtFluxCorrection"
 });
 
 //- Keywords of fvSchemes: OpenFOAM's, and the viscous transpose term's

@@ -169,11 +169,6 @@ public:
             //- True if eta is at the cap etaMax
             inline bool capped(scalar gammaDot, scalar p) const;
 
-            //- d ln(eta gammaDot)/d ln gammaDot at fixed p: I mu'(I)/mu(I)
-            //  in the flowing range, 1 at the cap, 1 at rest or p <= 0
-            //  (a central difference in ln gammaDot, so for every cap form)
-            inline scalar stressExponent(scalar gammaDot, scalar p) const;
-
 
         // Field functions
 
@@ -264,19 +259,6 @@ inline bool muIRheology::capped(scalar gammaDot, scalar p) const
 {
     const scalar muPplus = mu(I(gammaDot, p))*max(p, scalar(0));
     return muPplus > 0 && muPplus >= etaMax_*gammaDot;
-}
-
-
-inline scalar muIRheology::stressExponent(scalar gammaDot, scalar p) const
-{
-    const scalar h = 1e-3;
-    const scalar g1 = gammaDot*::exp(h), g0 = gammaDot*::exp(-h);
-    const scalar t1 = eta(g1, p)*g1, t0 = eta(g0, p)*g0;
-    if (!(gammaDot > VSMALL) || !(t0 > 0) || !(t1 > 0))
-    {
-        return 1;
-    }
-    return (::log(t1) - ::log(t0))/(2*h);
 }
 
 

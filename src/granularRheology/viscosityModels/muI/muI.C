@@ -13,7 +13,6 @@ License
 
 #include "muI.H"
 #include "addToRunTimeSelectionTable.H"
-#include "viscosityNewtonUpdate.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -71,33 +70,6 @@ void Foam::viscosityModels::muI::calcNu()
     {
         writeDiagnostics(gammaDot, p);
     }
-}
-
-
-void Foam::viscosityModels::muI::correct()
-{
-    const scalar maxFactor = viscosityNewtonMaxFactor(U_.mesh());
-    if (maxFactor <= 0)
-    {
-        grainViscosityModel::correct();
-        return;
-    }
-
-    const volScalarField nuPrev(nu_.name() + "Prev", nu_);
-    calcNu();
-
-    const volScalarField gammaDot(muIRheology::shearRate(U_));
-    const scalarField& g = gammaDot.primitiveField();
-    const scalarField& p = pressure().primitiveField();
-    scalarField n(g.size());
-    forAll(n, celli)
-    {
-        n[celli] = rheology_.stressExponent(g[celli], p[celli]);
-    }
-    viscosityNewtonExtrapolate
-    (
-        nu_, nuPrev, n, maxFactor, rheology_.etaMax()/rheology_.rho()
-    );
 }
 
 

@@ -35,9 +35,7 @@ Description
 
     fvSolution's relaxationFactors/fields entry nu1 relaxes the viscosity
     between outer iterations (viscosityRelaxation.H; a conical hopper
-    needs it: docs/numerics.md "2026-12-21"); fvSolution PIMPLE
-    viscosityUpdate newton instead extrapolates it by the local stress
-    exponent (viscosityNewtonUpdate.H).
+    needs it: docs/numerics.md "2026-12-21").
 
 Usage
     In constant/transportProperties:
@@ -132,11 +130,6 @@ public:
 
         //- Fraction of grain cells at the cap at the last correct()
         scalar cappedFraction() const { return cappedFraction_; }
-
-        //- Update nu: Picard (relaxed by relaxationFactors nu1), or with
-        //  PIMPLE viscosityUpdate newton the Picard update extrapolated
-        //  by the local stress exponent (viscosityNewtonUpdate.H)
-        virtual void correct();
 };
 
 
