@@ -61,7 +61,7 @@ sys.path.insert(0, os.path.join(ROOT, "python"))
 sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
 from accuracy_study import first_order, richardson, well_posed  # noqa: E402
 from silofoam import case as silocase, sweep  # noqa: E402
-from silofoam.silomesh import GRADED_PRESET  # noqa: E402
+from silofoam.silodict import GRADED_PRESET  # noqa: E402
 
 WORK = os.path.join(ROOT, "run", "sweeps", "hopper_convergence")
 RESULTS = os.path.join(ROOT, "benchmarks", "results",
@@ -222,7 +222,7 @@ FLAT_EXPANSION = 1.3
 def flat_mesh_entries(n):
     """siloDict's mesh entries of the flat-bottomed cylinder with n cells
     across the orifice: the presets' bulk cells and margin
-    (silomesh.GRADED_PRESET) and FLAT_EXPANSION (with the courant
+    (silodict.GRADED_PRESET) and FLAT_EXPANSION (with the courant
     scheme's numerics, the case's includes).  Also
     benchmarks/hopper_time_step.sh's `flat`."""
     return ("orificeCells %d;\nbulkCellSize %r;\nrefinementMargin %r;\n"

@@ -70,7 +70,7 @@ KINEMATIC_HEIGHTS = (10.0, 20.0, 40.0, 60.0, 80.0, 100.0)
 KINEMATIC_HIGH = 60.0
 sys.path.insert(0, os.path.join(ROOT, "python"))
 
-from silofoam.silomesh import PRESETS  # noqa: E402
+from silofoam.silodict import PRESETS  # noqa: E402
 from silofoam.sweep import (END_TIME, WINDOW_TOL, beverloo_fit,  # noqa: E402
                             fit_start)
 

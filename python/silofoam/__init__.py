@@ -4,7 +4,8 @@
 Modules
 -------
 foamdict   read OpenFOAM dictionaries (siloDict, granularProperties, ...)
-silomesh   silo geometry from system/siloDict -> the mesh dictionaries
+silodict   the siloDict schema and reader -> silogeometry.SiloGeometry
+silomesh   mesh a case from system/siloDict (meshwriters writes the files)
 presets    the numerics presets (etc/caseDicts/presets) a case includes
 case       change a case's numerics: its preset or one entry
 """

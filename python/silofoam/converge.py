@@ -24,7 +24,7 @@ import re
 import shutil
 import sys
 
-from . import richardson, silomesh, sweep
+from . import richardson, silodict, sweep
 
 __all__ = ["levels_of", "make_level", "estimate_case", "load", "main"]
 
@@ -66,7 +66,7 @@ def levels_of(geo, levels=None):
     and 2 n (even on an axisymmetric wedge); GeometryError for a mesh
     that is not graded."""
     if geo.graded is None:
-        raise silomesh.GeometryError(
+        raise silodict.GeometryError(
             "%s: siloConverge refines the cells across the orifice of a "
             "graded mesh (a graded preset or the graded entries); this case "
             "is uniform (cellsAcross)" % geo.source)
@@ -75,7 +75,7 @@ def levels_of(geo, levels=None):
         step = 2 if geo.axisymmetric else 1
         levels = [n, step * round(1.5 * n / step), 2 * n]
     if sorted(set(levels)) != list(levels) or len(levels) < 2:
-        raise silomesh.GeometryError(
+        raise silodict.GeometryError(
             "--levels %s: two or more cell counts, rising"
             % ",".join(map(str, levels)))
     return list(levels)
@@ -99,11 +99,11 @@ def make_level(case, n):
         text, k = re.subn(r"(?m)^(preset\s+\w+;.*)$", r"\1\n" + line, text,
                           count=1)
     if k != 1:
-        raise silomesh.GeometryError("%s: no orificeCells or preset entry"
+        raise silodict.GeometryError("%s: no orificeCells or preset entry"
                                      % path)
     with open(path, "w") as f:
         f.write(text)
-    silomesh.read_silo_dict(level)          # a bad level stops here
+    silodict.read_silo_dict(level)          # a bad level stops here
     return level
 
 
@@ -118,7 +118,7 @@ def _fitted(level, skip):
 def estimate_case(case, levels=None, jobs=1, np_=1, skip=None, log=print):
     """Run (or reuse) the levels and return the estimate (also written to
     CASE/gridEstimate.json)."""
-    geo = silomesh.read_silo_dict(case)
+    geo = silodict.read_silo_dict(case)
     levels = levels_of(geo, levels)
     if skip is None:
         own = sweep.fitted_window(case)
@@ -194,7 +194,7 @@ def main(argv=None):
         ap.error("--jobs and -np must be >= 1")
     try:
         out = estimate_case(a.case, levels, a.jobs, a.np_, a.skip)
-    except (silomesh.GeometryError, RuntimeError) as err:
+    except (silodict.GeometryError, RuntimeError) as err:
         print("siloConverge: ERROR: %s" % err, file=sys.stderr)
         return 1
     print("siloConverge: %s, fit t >= %g" % (a.case, out["skip"]))

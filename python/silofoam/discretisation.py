@@ -18,7 +18,7 @@ The numbers are the preset rows of docs/accuracy.md.
 
 import os
 
-from . import presets, silomesh
+from . import presets, silodict
 from .foamdict import FoamDictError, read
 
 #: Grid limits (docs/accuracy.md, revised 2026-12-15 on 2026-12-15): the
@@ -82,8 +82,8 @@ def _why_not(case):
     except (OSError, FoamDictError):
         return "no siloDict"
     try:
-        silomesh.read_silo_dict(case, check_size=False)
-    except silomesh.GeometryError as err:
+        silodict.read_silo_dict(case, check_size=False)
+    except silodict.GeometryError as err:
         return str(err)
     if silo.get("geometry", "planar") != "planar":
         return "geometry %s" % silo["geometry"]

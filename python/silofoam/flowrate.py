@@ -30,7 +30,7 @@ import sys
 
 import numpy as np
 
-from . import discretisation, silomesh
+from . import discretisation, silodict
 from .fitwindow import FitWindowError, check_window
 from .foamdict import read
 
@@ -101,7 +101,7 @@ def analyse(case, outlets, t_skip=PAPER_TIME_UNIT, t_end=None,
             if len(s) != len(tf) or np.max(np.abs(s[:, 0] - tf)) > 1e-9:
                 raise FlowRateError("outlet logs have different times")
             flux = flux + s[:, 1]
-    geometry, factor = silomesh.geometry_factor(case)
+    geometry, factor = silodict.geometry_factor(case)
     scale = math.sqrt(g * d ** 5) / factor
 
     # Mass balance: V(t) + integral of outflow = V(0)

@@ -23,7 +23,7 @@ import numpy as np
 
 from .casecopy import CaseCopyError, latest_time, one_step
 from .foamfield import read_internal_scalar, read_internal_vector
-from .silomesh import read_silo_dict
+from .silodict import read_silo_dict
 
 
 def zones(case, C, ratio, alpha):

@@ -45,7 +45,7 @@ import sys
 
 import numpy as np
 
-from .silomesh import GeometryError, read_silo_dict
+from .silodict import GeometryError, read_silo_dict
 
 __all__ = ["KinematicError", "velocity", "fit", "sample_case", "main"]
 

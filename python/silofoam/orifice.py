@@ -32,7 +32,7 @@ import numpy as np
 from .casecopy import CaseCopyError, ascii_copy, window_times
 from .flowrate import PAPER_TIME_UNIT, case_units
 from .foamfield import read_owner, read_patch_values, read_patches
-from .silomesh import require_planar
+from .silodict import require_planar
 
 __all__ = ["janda", "fit_janda", "main"]
 

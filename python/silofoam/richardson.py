@@ -12,7 +12,6 @@ the finest pair's at order 1, and their band also holds the finest level
 (and the last three levels where they are not monotone).
 """
 
-import math
 
 __all__ = ["ORDER_RANGE", "observed_order", "limit", "estimate"]
 

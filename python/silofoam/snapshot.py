@@ -322,7 +322,7 @@ def _print_cone_wall_flow(case, work, t, C, speed, alpha, units, depth):
     """The mass/funnel-flow line of a conical hopper (nothing otherwise);
     units: (d, g) of the case, speed already over sqrt(g d)."""
     from .foamfield import read_owner, read_patch_values, read_patches
-    from .silomesh import GeometryError, read_silo_dict
+    from .silodict import GeometryError, read_silo_dict
     try:
         geo = read_silo_dict(case, check_size=False)
     except GeometryError:

@@ -79,8 +79,9 @@ import numpy as np
 
 from . import case as silocase, presets
 from .foamdict import read
-from .silomesh import (PRESETS, hopper_eta_relaxation, viscosity_relaxation,
-                       write_mesh_dicts)
+from .hopperadvice import hopper_eta_relaxation, viscosity_relaxation
+from .silodict import PRESETS
+from .silomesh import write_mesh_dicts
 
 #: fvSolution PIMPLE ddtFluxCorrection values (ddtFluxCorrection.H)
 DDT_FLUX_CORRECTIONS = ("standard", "full", "none")

@@ -46,7 +46,7 @@ from .casecopy import (CaseCopyError, ascii_copy, wall_patches,
 from .flowrate import PAPER_TIME_UNIT, case_units
 from .foamfield import (read_internal_scalar, read_internal_vector,
                         read_owner, read_patch_values, read_patches)
-from .silomesh import require_planar
+from .silodict import require_planar
 
 __all__ = ["janssen", "fit_janssen", "side_wall_profiles", "main"]
 

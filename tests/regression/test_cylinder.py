@@ -24,7 +24,7 @@ import pytest
 
 from foamcase import run
 from silocase import grain_volume_rate, progress_lines, silo_case
-from silofoam import flowrate, orifice, silomesh, snapshot, walls
+from silofoam import flowrate, orifice, silogeometry, snapshot, walls
 
 Q_REF = 126.83
 Q_TOL = 0.005
@@ -55,7 +55,7 @@ def test_progress_line_is_the_whole_cylinder(cylinder):
     progress = progress_lines(case, 5)
     assert [round(p[0]) for p in progress] == [1, 2, 3, 4, 5]
     _, _, q, t0, t1 = progress[-1]
-    factor = math.pi / math.sin(math.radians(silomesh.WEDGE_ANGLE / 2))
+    factor = math.pi / math.sin(math.radians(silogeometry.WEDGE_ANGLE / 2))
     assert q == pytest.approx(factor * grain_volume_rate(case, t0, t1),
                               rel=0.01)
 

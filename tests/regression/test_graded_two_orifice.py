@@ -19,7 +19,7 @@ import pytest
 
 from foamcase import run
 from silocase import silo_case
-from silofoam import flowrate, silomesh
+from silofoam import flowrate, silodict
 
 Q_REF = 36.88
 Q_TOL = 0.005
@@ -37,7 +37,7 @@ def graded_silo():
 
 def test_orifice_edges_on_faces(graded_silo):
     case, _ = graded_silo
-    geo = silomesh.read_silo_dict(case)
+    geo = silodict.read_silo_dict(case)
     pts = open(os.path.join(case, "constant", "polyMesh", "boundary")).read()
     for name, a, b in geo.openings:
         i = pts.index(name)

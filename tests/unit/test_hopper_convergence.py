@@ -95,10 +95,10 @@ def test_sweep_commands_name_the_scheme():
 
 def test_flat_reference_case(tmp_path):
     """The flat cylinder has the hoppers' size and outer iterations."""
-    from silofoam import foamdict, silomesh
+    from silofoam import foamdict, silodict, silomesh
     case = str(tmp_path / "flat")
     hc.make_flat(case, 24)
-    g = silomesh.read_silo_dict(case)
+    g = silodict.read_silo_dict(case)
     assert g.hopper is None and g.graded["expansionRatio"] == 1.3
     from silofoam import presets
     assert presets.scheme(presets.check(case, None)) == "courant"

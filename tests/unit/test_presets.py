@@ -7,11 +7,11 @@ import os
 
 import pytest
 
-from silofoam import foamdict, presets, silomesh
+from silofoam import foamdict, presets, silodict
 
 
 def test_one_folder_per_mesh_preset():
-    assert set(presets.names()) == set(silomesh.PRESETS)
+    assert set(presets.names()) == set(silodict.PRESETS)
     for name in presets.names():
         for file in presets.FILES:
             assert os.path.isfile(presets.path(name, file)), (name, file)
@@ -29,7 +29,7 @@ SCHEMES = {
 }
 
 
-@pytest.mark.parametrize("name", sorted(silomesh.PRESETS))
+@pytest.mark.parametrize("name", sorted(silodict.PRESETS))
 def test_preset_numerics(name):
     """Each preset reads (its scheme's files included) and carries its
     scheme's entries; accurate has 8 outer iterations, the viscous-limit

@@ -6,7 +6,8 @@ import re
 
 import pytest
 
-from silofoam.silomesh import GeometryError, SiloGeometry
+from silofoam.silodict import GeometryError
+from silofoam.silogeometry import SiloGeometry
 
 TABLE1 = dict(siloWidth=150, siloHeight=150, fillHeight=140, nOrifices=2,
               orificeWidth=9.375, separation=18.75, cellsAcross=128)
@@ -57,7 +58,7 @@ def test_blockmesh_of_generated_dict(case_dir, tutorial, outlets):
     import os
     import shutil
     from foamcase import run
-    from silofoam import silomesh
+    from silofoam import silodict, silomesh
     from conftest import ROOT
     src = os.path.join(ROOT, "tutorials", "silo", tutorial)
     for d in ("system", "constant"):
@@ -68,7 +69,7 @@ def test_blockmesh_of_generated_dict(case_dir, tutorial, outlets):
     assert "Mesh OK." in out
     boundary = open(os.path.join(case_dir, "constant", "polyMesh",
                                  "boundary")).read()
-    g = silomesh.read_silo_dict(case_dir)
+    g = silodict.read_silo_dict(case_dir)
     assert tuple(g.outlet_patches()) == outlets
     for name in outlets:
         i = boundary.index(name)
@@ -145,7 +146,7 @@ def test_bad_graded_entries_are_refused(edits, text):
 def test_graded_dict_combinations_are_refused(case_dir, lines, text):
     import os
     import shutil
-    from silofoam import silomesh
+    from silofoam import silodict
     from conftest import ROOT
     src = os.path.join(ROOT, "tutorials", "silo", "twoOrifice", "system")
     shutil.copytree(src, os.path.join(case_dir, "system"))
@@ -156,7 +157,7 @@ def test_graded_dict_combinations_are_refused(case_dir, lines, text):
     with open(path, "w") as f:
         f.write(text0 + "\n" + lines)
     with pytest.raises(GeometryError) as err:
-        silomesh.read_silo_dict(case_dir)
+        silodict.read_silo_dict(case_dir)
     assert text in str(err.value)
 
 
@@ -192,14 +193,14 @@ def test_blockmesh_of_graded_dict(case_dir, tutorial, nOrifices):
     import os
     import re
     from foamcase import run
-    from silofoam import silomesh
+    from silofoam import silodict, silomesh
     tutorial_with(case_dir, tutorial, "".join("%s %s;\n" % kv
                                               for kv in GRADED.items()))
     assert silomesh.main([case_dir]) == 0
     run("blockMesh", case_dir, log="log.blockMesh")
     _, out = run("checkMesh", case_dir, log="log.checkMesh")
     assert "Mesh OK." in out
-    g = silomesh.read_silo_dict(case_dir)
+    g = silodict.read_silo_dict(case_dir)
     assert int(re.search(r"hexahedra:\s+(\d+)", out).group(1)) \
         == g.n_cells()
     boundary = open(os.path.join(case_dir, "constant", "polyMesh",
@@ -241,14 +242,14 @@ def test_orifice_cells_override_keeps_the_preset_numerics(case_dir):
     steps and 8 outer iterations, included as they are) on a 20-cell
     orifice (a resolution pair)."""
     import os
-    from silofoam import foamdict, presets, silomesh
+    from silofoam import foamdict, presets, silodict, silomesh
     tutorial_with(case_dir, "twoOrifice",
                   "preset accurate;\norificeCells 20;\n")
-    g = silomesh.read_silo_dict(case_dir)
+    g = silodict.read_silo_dict(case_dir)
     assert g.nW == 20 and g.dxOrifice == pytest.approx(9.375 / 20)
-    assert g.graded == dict(silomesh.GRADED_PRESET, orificeCells=20)
+    assert g.graded == dict(silodict.GRADED_PRESET, orificeCells=20)
     assert g.label == "accurate, orificeCells 20"
-    assert silomesh.PRESETS["accurate"]["graded"]["orificeCells"] == 40
+    assert silodict.PRESETS["accurate"]["graded"]["orificeCells"] == 40
     before = {f: open(os.path.join(case_dir, "system", f)).read()
               for f in presets.FILES}
     silomesh.write_mesh_dicts(case_dir)
@@ -407,7 +408,7 @@ def test_hopper_warnings(case_dir, cap, outer, eta, cells, angle, warned):
     import os
     import shutil
     from conftest import ROOT
-    from silofoam import case as silofoam_case, silomesh, sweep
+    from silofoam import case as silofoam_case, hopperadvice, silodict, sweep
     src = os.path.join(ROOT, "tutorials", "silo", "conicalHopper")
     for d in ("system", "constant"):
         shutil.copytree(os.path.join(src, d), os.path.join(case_dir, d))
@@ -423,10 +424,10 @@ def test_hopper_warnings(case_dir, cap, outer, eta, cells, angle, warned):
             f.write("orificeCells %d;\n" % cells)
     sweep._edit(os.path.join(case_dir, "system", "siloDict"),
                 "hopperHalfAngle", str(angle))
-    geo = silomesh.read_silo_dict(case_dir)
+    geo = silodict.read_silo_dict(case_dir)
     assert geo.hopper["angle"] == angle
     assert geo.graded["orificeCells"] == (cells or 16)
-    lines = silomesh.hopper_warnings(case_dir, geo)
+    lines = hopperadvice.hopper_warnings(case_dir, geo)
     assert lines[-1].startswith("conical hopper flow rates are not "
                                 "converged: with the viscosity relaxed")
     assert len(lines) == 1 + len(warned)
@@ -444,18 +445,18 @@ def test_hopper_numerics(case_dir, tutorial, warned):
     made from the cylinder without them is warned, and
     silofoam.case.set_conical_hopper adds them."""
     import os
-    from silofoam import case as silofoam_case, presets, silomesh
+    from silofoam import case as silofoam_case, hopperadvice, presets, silomesh
     tutorial_with(case_dir, tutorial, "preset fast;\n")
     if tutorial == "cylinder":
         with open(os.path.join(case_dir, "system", "siloDict"), "a") as f:
             f.write("hopperHalfAngle 30;\n")
     geo = silomesh.write_mesh_dicts(case_dir)
-    lack = [line for line in silomesh.hopper_warnings(case_dir, geo)
+    lack = [line for line in hopperadvice.hopper_warnings(case_dir, geo)
             if line.startswith("a conical hopper without its numerics")]
     assert bool(lack) == warned
     if warned:
         silofoam_case.set_conical_hopper(case_dir)
-        assert not [line for line in silomesh.hopper_warnings(case_dir, geo)
+        assert not [line for line in hopperadvice.hopper_warnings(case_dir, geo)
                     if line.startswith("a conical hopper without")]
     own = presets.case_numerics(case_dir)
     assert own["fvSchemes"]["viscousTranspose"] == {

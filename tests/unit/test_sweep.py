@@ -212,7 +212,7 @@ def test_hopper_sweep_relaxes_a_steep_cone_by_what_it_needs(tmp_path,
                                                              capsys):
     """Without --eta-relaxation a hopper sweep relaxes each case's
     viscosity by what its half-angle needs: the tutorial's 0.3 from 30
-    degrees, 0.2 below (silomesh.hopper_eta_relaxation; 15 degrees
+    degrees, 0.2 below (hopperadvice.hopper_eta_relaxation; 15 degrees
     circles with 0.3), and says so; an explicit W holds at every angle."""
     def nu1(top, angle):
         return read(os.path.join(top, "hopperHalfAngle_%g" % angle, "system",

@@ -48,7 +48,8 @@ from foamcase import (read_internal_scalar, read_internal_vector, run,
                       write_dict)
 from silocase import edit
 from unit.test_rheometer import make_rheometer_case
-from silofoam import case as silofoam_case, presets, silomesh
+from silofoam import (case as silofoam_case, meshwriters, presets, silodict,
+                      silogeometry)
 
 A = 0.8         # stretch rate
 P = 10.0        # pressure: I = sqrt(3) A / sqrt(P) = 0.44, below the cap
@@ -73,7 +74,8 @@ def rheometer_case(case, geometry):
     silo_dict(case, geometry)
     make_rheometer_case(
         case, coeffs=MEDIUM, rho=RHO,
-        block_mesh=silomesh.read_silo_dict(case).block_mesh_dict(),
+        block_mesh=meshwriters.block_mesh_dict(
+            silodict.read_silo_dict(case)),
         rheometer={"points": "((%r %r))" % (A, P),
                    "flow": "axisymmetricStretching", "write": "true"})
     run("granularRheometer", case, log="log.granularRheometer")
@@ -119,9 +121,9 @@ def test_cylinder_mesh(case_dir):
     vol = re.search(r"Min volume = (\S+)\. Max volume = (\S+)\.\s+Total "
                     r"volume = (\S+)\.", out)
     assert float(vol.group(1)) > 0
-    geo = silomesh.read_silo_dict(case)
-    _, factor = silomesh.geometry_factor(case)
-    half = math.radians(silomesh.WEDGE_ANGLE / 2)
+    geo = silodict.read_silo_dict(case)
+    _, factor = silodict.geometry_factor(case)
+    half = math.radians(silogeometry.WEDGE_ANGLE / 2)
     full = math.pi * geo.W ** 2 * geo.H        # geo.W: the radius
     assert float(vol.group(3)) * factor == pytest.approx(
         full * math.cos(half), rel=1e-6)
@@ -142,10 +144,10 @@ def test_geometry_entry(case_dir, extra, texts):
         f.write("siloWidth 8;\nsiloHeight 4;\nfillHeight 4;\nnOrifices 1;\n"
                 "orificeWidth 2;\ncellsAcross 8;\n" + extra)
     if texts is None:
-        assert silomesh.read_silo_dict(case_dir).geometry == "planar"
+        assert silodict.read_silo_dict(case_dir).geometry == "planar"
         return
-    with pytest.raises(silomesh.GeometryError) as err:
-        silomesh.read_silo_dict(case_dir)
+    with pytest.raises(silodict.GeometryError) as err:
+        silodict.read_silo_dict(case_dir)
     for t in texts:
         assert t in str(err.value), t
 
@@ -156,8 +158,8 @@ def test_cylinder_refuses_two_orifices(case_dir):
         f.write("geometry axisymmetric;\nsiloWidth 8;\nsiloHeight 4;\n"
                 "fillHeight 4;\nnOrifices 2;\nseparation 2;\n"
                 "orificeWidth 2;\ncellsAcross 8;\n")
-    with pytest.raises(silomesh.GeometryError, match="nOrifices must be 1"):
-        silomesh.read_silo_dict(case_dir)
+    with pytest.raises(silodict.GeometryError, match="nOrifices must be 1"):
+        silodict.read_silo_dict(case_dir)
 
 
 def test_cylinder_refuses_odd_cells(case_dir):
@@ -167,9 +169,9 @@ def test_cylinder_refuses_odd_cells(case_dir):
                 "fillHeight 30;\nnOrifices 1;\norificeWidth 5;\n"
                 "orificeCells 5;\nbulkCellSize 2;\nrefinementMargin 2;\n"
                 "expansionRatio 1.2;\n")
-    with pytest.raises(silomesh.GeometryError,
+    with pytest.raises(silodict.GeometryError,
                        match="'orificeCells' = 5 must be even"):
-        silomesh.read_silo_dict(case_dir)
+        silodict.read_silo_dict(case_dir)
 
 
 def test_hele_shaw_refused_on_wedge(case_dir):
@@ -290,7 +292,7 @@ def test_conical_hopper_mesh(case_dir, angle, mesh):
     _, out = run("/usr/bin/python3 -m silofoam.silomesh . --mesh", case,
                  log="log.silomesh")
     assert "WARNING" in out and "not converged" in out and "time step" in out
-    geo = silomesh.read_silo_dict(case)
+    geo = silodict.read_silo_dict(case)
     assert geo.hopper["mesh"] == mesh
     assert not os.path.exists(os.path.join(case, "system", "blockMeshDict"))
     logs = {"structured": ("gmshToFoam", "extrudeMesh", "patchtypes"),
@@ -314,13 +316,13 @@ def test_conical_hopper_mesh(case_dir, angle, mesh):
     vol = re.search(r"Min volume = (\S+)\. Max volume = (\S+)\.\s+Total "
                     r"volume = (\S+)\.", out)
     assert float(vol.group(1)) > 0
-    _, factor = silomesh.geometry_factor(case)
+    _, factor = silodict.geometry_factor(case)
     R, Ro, H = 30.0, 9.375 / 2, 200.0
     cone = (R - Ro) / math.tan(math.radians(angle))
     assert geo.hopper["coneHeight"] == pytest.approx(cone)
     full = (math.pi * cone * (R * R + R * Ro + Ro * Ro) / 3
             + math.pi * R * R * (H - cone))
-    half = math.radians(silomesh.WEDGE_ANGLE / 2)
+    half = math.radians(silogeometry.WEDGE_ANGLE / 2)
     assert float(vol.group(3)) * factor == pytest.approx(
         full * math.cos(half), rel=1e-6)
 
@@ -348,8 +350,8 @@ def test_conical_hopper_refusals(case_dir, edits, texts):
                       "expansionRatio 1.15;", text)
     with open(path, "w") as f:
         f.write(text)
-    with pytest.raises(silomesh.GeometryError) as err:
-        silomesh.read_silo_dict(case)
+    with pytest.raises(silodict.GeometryError) as err:
+        silodict.read_silo_dict(case)
     for t in texts:
         assert t in str(err.value), (t, str(err.value))
 
@@ -357,8 +359,8 @@ def test_conical_hopper_refusals(case_dir, edits, texts):
 def test_hopper_mesh_refuses_an_unknown_mesh(case_dir):
     case = os.path.join(case_dir, "hopper")
     hopper_case(case, 30, "hopperMesh blocks;\n")
-    with pytest.raises(silomesh.GeometryError) as err:
-        silomesh.read_silo_dict(case)
+    with pytest.raises(silodict.GeometryError) as err:
+        silodict.read_silo_dict(case)
     for t in ("'hopperMesh'", "'blocks'", "structured, gmsh"):
         assert t in str(err.value), (t, str(err.value))
 
@@ -368,9 +370,9 @@ def test_hopper_mesh_needs_a_hopper(case_dir):
     shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "cylinder"), case)
     with open(os.path.join(case, "system", "siloDict"), "a") as f:
         f.write("hopperMesh structured;\n")
-    with pytest.raises(silomesh.GeometryError,
+    with pytest.raises(silodict.GeometryError,
                        match="'hopperMesh' is only for a conical hopper"):
-        silomesh.read_silo_dict(case)
+        silodict.read_silo_dict(case)
 
 
 #: Q_hat of the 30-degree hopper on the gmsh mesh, converged8 preset,

@@ -38,7 +38,7 @@ import pytest
 from conftest import ROOT
 from foamcase import read_internal_scalar, read_internal_vector, run
 from ogrid import quarter_block_mesh
-from silofoam import case as silofoam_case, flowrate, silomesh
+from silofoam import case as silofoam_case, flowrate, silogeometry
 
 R, RO, H, FILL, DX, END = 6.0, 3.0, 24.0, 21.75, 0.75, 3
 
@@ -94,7 +94,7 @@ def test_wedge_and_quarter_cylinder_agree(case_dir):
     quarter = os.path.join(case_dir, "quarter")
     make_case(wedge, "wedge")
     make_case(quarter, "quarter")
-    half = math.radians(silomesh.WEDGE_ANGLE / 2)
+    half = math.radians(silogeometry.WEDGE_ANGLE / 2)
     qw = outflow_rate(wedge, math.pi / math.sin(half))
     qq = outflow_rate(quarter, 4.0)
     print("outflow over t = 1.5 ... %g: wedge %.3f, quarter x 4 %.3f "
