@@ -12,7 +12,8 @@ band (silofoam.richardson), and the case's error against it.  The result
 is CASE/gridEstimate.json, which siloFlowRate reports as the case's
 discretisation error where no preset's measured one applies
 (silofoam.discretisation).  A level whose folder has a flowRate.json
-fitted over the same window is not run again.  Levels that are not in
+fitted over the same window is not run again; one whose run reached its
+end time is only fitted again.  Levels that are not in
 the asymptotic range are said to be, with the levels' spread as the band.
 """
 
@@ -31,6 +32,9 @@ __all__ = ["levels_of", "make_level", "estimate_case", "load", "main"]
 #: what a level copies from the case
 COPIED = ("system", "constant", "0.orig")
 RESULT = "gridEstimate.json"
+#: levels whose flow rates differ by more than this factor are on
+#: different branches (flowing and creeping), not a grid series
+BRANCH_RATIO = 1.5
 #: the dictionaries an estimate holds for: changed, it no longer applies
 SIGNED = ("system/siloDict", "system/controlDict", "system/fvSolution",
           "system/fvSchemes", "constant/transportProperties",
@@ -107,12 +111,61 @@ def make_level(case, n):
     return level
 
 
+def _finished(level):
+    """Whether the level's run has written its end time (then only its
+    fit is missing)."""
+    from .foamdict import read
+    try:
+        end = float(read(os.path.join(level, "system",
+                                      "controlDict"))["endTime"])
+    except (OSError, KeyError, ValueError):
+        return False
+    times = []
+    for name in os.listdir(level):
+        try:
+            times.append(float(name))
+        except ValueError:
+            pass
+    return bool(times) and abs(max(times) - end) < 1e-9 * max(1.0, end)
+
+
+def _fit(level, skip):
+    """siloFlowRate on a finished level: (rc, wall time)."""
+    import subprocess
+    import time
+    t0 = time.time()
+    with open(os.path.join(level, "log.siloFlowRate"), "w") as log:
+        rc = subprocess.call(["siloFlowRate", ".", "--skip", repr(skip)],
+                             cwd=level, stdout=log, stderr=subprocess.STDOUT)
+    return rc, time.time() - t0
+
+
 def _fitted(level, skip):
     window = sweep.fitted_window(level)
     if window is None or abs(window[0] - skip) > sweep.WINDOW_TOL:
         return None
     with open(os.path.join(level, "flowRate.json")) as f:
         return json.load(f)
+
+
+def level_estimate(rows):
+    """The Richardson estimate of the levels (rows: 'dx', 'Q_hat',
+    'steady', 'orificeCells'), not asymptotic where their flow rates differ
+    by more than BRANCH_RATIO, and naming the levels that are not
+    steady."""
+    qs = [r["Q_hat"] for r in rows]
+    est = richardson.estimate([r["dx"] for r in rows], qs)
+    if min(qs) <= 0 or max(qs) > BRANCH_RATIO * min(qs):
+        est = dict(est, asymptotic=False, note=(
+            "the levels sit on different flow branches (Q_hat %.3g ... "
+            "%.3g): a grid estimate needs them on one; start them flowing "
+            "(sweep --flowing-start) or refine further" % (min(qs),
+                                                           max(qs))))
+    unsteady = [r["orificeCells"] for r in rows if r["steady"] is False]
+    if unsteady:
+        est = dict(est, note=est["note"] + "; not steady at n = %s"
+                   % ", ".join(map(str, unsteady)))
+    return est
 
 
 def estimate_case(case, levels=None, jobs=1, np_=1, skip=None, log=print):
@@ -126,7 +179,8 @@ def estimate_case(case, levels=None, jobs=1, np_=1, skip=None, log=print):
     dirs = {n: make_level(case, n) for n in levels}
     todo = [n for n in levels if _fitted(dirs[n], skip) is None]
     with cf.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        runs = {pool.submit(sweep.run_case, dirs[n], np_, skip=skip): n
+        runs = {(pool.submit(_fit, dirs[n], skip) if _finished(dirs[n])
+                 else pool.submit(sweep.run_case, dirs[n], np_, skip=skip)): n
                 for n in todo}
         for fut in cf.as_completed(runs):
             rc, wall = fut.result()
@@ -140,8 +194,7 @@ def estimate_case(case, levels=None, jobs=1, np_=1, skip=None, log=print):
                                "(see %s/log.*)" % (n, dirs[n]))
         rows.append({"orificeCells": n, "dx": geo.w / n,
                      "Q_hat": fr["Q_hat"], "steady": fr.get("steady")})
-    est = richardson.estimate([r["dx"] for r in rows],
-                              [r["Q_hat"] for r in rows])
+    est = level_estimate(rows)
     n0 = geo.graded["orificeCells"]
     own = next((r["Q_hat"] for r in rows if r["orificeCells"] == n0), None)
     out = dict(est, levels=rows, skip=skip, orificeCells=n0,

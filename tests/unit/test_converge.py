@@ -95,7 +95,7 @@ def test_silo_converge_on_a_short_case(tmp_path):
         q.append(fr["Q_hat"])
     again = richardson.estimate([9.375 / n for n in (8, 12, 16)], q)
     assert est["Q0"] == pytest.approx(again["Q0"], rel=1e-12)
-    assert est["note"] == again["note"]
+    assert est["note"].startswith(again["note"])
     assert [r["Q_hat"] for r in est["levels"]] == q
     assert est["relative"] == pytest.approx(q[-1] / est["Q0"] - 1)
     # asked again: nothing runs
@@ -115,3 +115,21 @@ def test_silo_converge_on_a_short_case(tmp_path):
     silofoam_case.set_preset(uniform, "standard")
     code, out = run("siloConverge .", uniform, check=False)
     assert code == 1 and "this case is uniform (cellsAcross)" in out
+
+
+def test_levels_on_different_branches_and_unsteady_ones():
+    """The nonlocal single orifice from rest at the fast preset
+    (2026-12-25): 1.45 (blocked) at 16 cells, 26.6 and 28.1 (flowing, not
+    steady) at 24 and 32: no grid series, and said so."""
+    from silofoam import converge
+    rows = [dict(orificeCells=n, dx=9.375 / n, Q_hat=q, steady=s)
+            for n, q, s in ((16, 1.4476, True), (24, 26.6149, False),
+                            (32, 28.1266, False))]
+    est = converge.level_estimate(rows)
+    assert not est["asymptotic"]
+    assert "different flow branches (Q_hat 1.45 ... 28.1)" in est["note"]
+    assert est["note"].endswith("not steady at n = 24, 32")
+    rows = [dict(r, Q_hat=q, steady=True) for r, q in
+            zip(rows, (54.2586, 55.7521, 56.4383))]
+    est = converge.level_estimate(rows)
+    assert est["asymptotic"] and est["note"] == "observed order 1.24"
