@@ -13,7 +13,7 @@ the case gives below wins::
     #include "$SILOFOAM_DIR/etc/caseDicts/presets/fast/fvSolution"
 
 The preset's mesh is ``system/siloDict``'s ``preset`` entry
-(silofoam.silomesh).  A case whose siloDict names a preset must include
+(silofoam.silodict).  A case whose siloDict names a preset must include
 that preset's three files; ``check`` says which line to change.  This
 module reads; silofoam.case writes.
 """
