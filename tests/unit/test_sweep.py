@@ -382,9 +382,16 @@ def test_ddt_flux_correction_option(tmp_path, capsys):
     case = os.path.join(top, "hopperHalfAngle_30")
     assert read(os.path.join(case, "system", "fvSolution"))["PIMPLE"][
         "ddtFluxCorrection"] == "none"
+    # the hopper's own full (etc/caseDicts/conicalHopper) is overridden
+    # back to the fast preset's none
     from silofoam import presets
-    assert ("fvSolution", "PIMPLE/ddtFluxCorrection", "none", "none") \
-        not in presets.changed(case, "fast")
+    assert "PIMPLE/ddtFluxCorrection" not in [
+        key for _, key, _, _ in presets.changed(case, "fast")]
+    assert sweep.main(["hopper", "--values", "30", "--preset", "fast",
+                       "--emit-slurm", "--dir", top + "_plain"]) == 0
+    plain = os.path.join(top + "_plain", "hopperHalfAngle_30")
+    assert read(os.path.join(plain, "system", "fvSolution"))["PIMPLE"][
+        "ddtFluxCorrection"] == "full"
     assert "--job-name=hopper_ddtnone" in open(
         os.path.join(top, "slurm.sh")).read()
     with pytest.raises(SystemExit):
