@@ -47,6 +47,8 @@ def viscosity_relaxation(fv_solution):
         "nu1", 1))
 
 
+#: where the warnings' numbers are
+DOC = 'docs/user-guide.md "What silomesh warns a conical hopper of"'
 #: below this many cells across the orifice the face flux's pressure
 #: smoothing chooses a conical hopper's state (docs/numerics.md "2026-12-20")
 HOPPER_SMOOTHING_CELLS = 32
@@ -69,11 +71,9 @@ def hopper_warnings(case, geo):
         pass
     if cap == "min":
         lines.append("etaMaxCap min on a conical hopper: its flow rate "
-                     "then depends on the outer iterations' count (30 "
-                     "degrees, 16 cells across the orifice: Q_hat 100.4, "
-                     "146.0 and 94.3 with 4, 8 and 16); set 'etaMaxCap "
-                     "harmonic;' in the grains' coefficients "
-                     "(docs/numerics.md \"2026-12-20\", \"2026-12-20\")")
+                     "then depends on the outer iterations' count; set "
+                     "'etaMaxCap harmonic;' in the grains' coefficients "
+                     "(%s)" % DOC)
     eta = None
     try:
         eta = viscosity_relaxation(os.path.join(case, "system",
@@ -85,15 +85,11 @@ def hopper_warnings(case, geo):
         lines.append("grain viscosity relaxation %g between outer "
                      "iterations on a %g-degree conical hopper: its lagged "
                      "viscosity then circles instead of converging, and "
-                     "the flow rate follows the loop (30 degrees, 16 "
-                     "cells, step 0.025: Q_hat 123.4 not relaxed with 8 "
-                     "iterations, 167.4 with 0.5 and 16, 205.9 with 0.3 "
-                     "and 32; below %g degrees 0.3 still circles: 15 "
-                     "degrees 210.5 with 0.3, 255.0 with 0.2); set "
-                     "'fields { nu1 %g; }' in fvSolution's "
-                     "relaxationFactors (docs/numerics.md \"2026-12-21\")"
-                     % (eta, geo.hopper["angle"], HOPPER_STEEP_ANGLE,
-                        needed))
+                     "the flow rate follows the loop; set 'fields { nu1 "
+                     "%g; }' in fvSolution's relaxationFactors (%g below "
+                     "%g degrees; %s)" % (eta, geo.hopper["angle"], needed,
+                                          HOPPER_ETA_RELAXATION_STEEP,
+                                          HOPPER_STEEP_ANGLE, DOC))
     try:
         own = presets.case_numerics(case)
     except (OSError, FoamDictError):
@@ -103,40 +99,29 @@ def hopper_warnings(case, geo):
     outer = pimple.get("nOuterCorrectors", 1)
     if own and outer < HOPPER_OUTER_ITERATIONS:
         lines.append("%s outer iterations per step on a conical hopper: "
-                     "with the viscosity relaxed by 0.3, 32 give Q_hat "
-                     "205.9 and 64 give 206.3 (30 degrees, 16 cells); set "
-                     "'nOuterCorrectors %d;' in fvSolution's PIMPLE"
-                     % (outer, HOPPER_OUTER_ITERATIONS))
+                     "fewer than %d leave its relaxed loop unconverged; set "
+                     "'nOuterCorrectors %d;' in fvSolution's PIMPLE (%s)"
+                     % (outer, HOPPER_OUTER_ITERATIONS,
+                        HOPPER_OUTER_ITERATIONS, DOC))
     if own and (transpose.get("wallTraction") != "zero"
                 or pimple.get("ddtFluxCorrection") != "full"):
         lines.append("a conical hopper without its numerics (viscousTranspose "
                      "wallTraction %s, PIMPLE ddtFluxCorrection %s): include "
                      "$SILOFOAM_DIR/etc/caseDicts/conicalHopper/fvSchemes "
-                     "and .../fvSolution after the preset (the "
-                     "conicalHopper tutorial does; docs/numerics.md \"The "
-                     "conical hopper\")" % (transpose.get("wallTraction"),
-                                            pimple.get("ddtFluxCorrection")))
+                     "and .../fvSolution after the preset, as the "
+                     "conicalHopper tutorial does (%s)"
+                     % (transpose.get("wallTraction"),
+                        pimple.get("ddtFluxCorrection"), DOC))
     cells = (geo.graded or {}).get("orificeCells")
     if cells is not None and cells < HOPPER_SMOOTHING_CELLS:
         lines.append("%d cells across the orifice of a conical hopper: "
-                     "there the face flux's pressure smoothing chooses "
-                     "between a flowing and a blocked, creeping orifice "
-                     "(45 degrees, 16 cells, step 0.025, converged loops: "
-                     "Q_hat 135.9 with the full flux correction, 101.1 "
-                     "without it, 25.1 with U's relaxation factor 0.5); from "
-                     "%d cells the corrections differ by a few per cent "
-                     "(docs/numerics.md \"2026-12-20\")"
-                     % (cells, HOPPER_SMOOTHING_CELLS))
-    lines.append("conical hopper flow rates are not converged: with the "
-                 "viscosity relaxed (0.3; 0.2 below 30 degrees) between 32 "
-                 "outer iterations and the full flux correction, the "
-                 "45-degree hopper (harmonic cap) gives Q_hat 211.5 and "
-                 "221.7 with 32 and 48 cells across the orifice (+4.8 %), "
-                 "the 60-degree one 195.6 and 209.3 (+7.0 %), the 30-degree "
-                 "one 227.8 and 232.7 with 64 iterations (+2.1 %); "
-                 "with 16 cells the 45- and 60-degree ones sit on other "
-                 "branches (136.1, 21.4), and a 15-degree hopper's loop "
-                 "converges with 16 cells only; compare cases at one mesh "
-                 "and one time step only (docs/numerics.md \"2026-12-21\", "
-                 "docs/hopper-table.md)")
+                     "below %d the face flux's pressure smoothing can choose "
+                     "between a flowing and a blocked orifice (%s)"
+                     % (cells, HOPPER_SMOOTHING_CELLS, DOC))
+    lines.append("conical hopper flow rates are not converged: with a "
+                 "converged loop they still change by several per cent from "
+                 "32 to 48 cells across the orifice, and with 16 cells some "
+                 "angles sit on other branches; compare cases at one mesh "
+                 "and one time step, or estimate the grid error with "
+                 "siloConverge (%s, docs/hopper-table.md)" % DOC)
     return lines

@@ -429,7 +429,9 @@ def test_hopper_warnings(case_dir, cap, outer, eta, cells, angle, warned):
     assert geo.graded["orificeCells"] == (cells or 16)
     lines = hopperadvice.hopper_warnings(case_dir, geo)
     assert lines[-1].startswith("conical hopper flow rates are not "
-                                "converged: with the viscosity relaxed")
+                                "converged: with a converged loop")
+    # the numbers behind each line are in the docs, not in the message
+    assert all(hopperadvice.DOC in line for line in lines)
     assert len(lines) == 1 + len(warned)
     for line, start in zip(lines, warned):
         assert line.startswith(start)
