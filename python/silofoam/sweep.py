@@ -251,7 +251,7 @@ def make_case(case, tutorial, key, value, args):
         set_relaxation(fv, viscosity_relaxation(fv) if eta is None else eta,
                        equations=args.coulomb_wall is None)
     if getattr(args, "outer_tolerance", None) is not None:
-        set_outer_tolerance(fv, *args.outer_tolerance)
+        set_outer_tolerance(case, *args.outer_tolerance)
     if args.flowing_start is not None:
         # the swept model files, switched on at t = T by case_script
         swept = os.path.join(case, "constant", "swept")
@@ -304,25 +304,15 @@ def set_relaxation(path, eta, equations=True):
         f.write(s)
 
 
-def set_outer_tolerance(path, u_tol, eta_tol):
+def set_outer_tolerance(case, u_tol, eta_tol):
     """fvSolution PIMPLE residualControl: U's initial residual below u_tol
     and the grain viscosity's mean change per grain cell (nu1, norm
     cellMean, outerIterationMonitor) below eta_tol end a step's outer
     iterations."""
-    with open(path) as f:
-        s = f.read()
-    if re.search(r"(?m)^\s*residualControl\b", s):
-        raise RuntimeError("%s: residualControl already set" % path)
-    block = ("    residualControl\n    {\n"
-             "        U   { tolerance %r; relTol 0; }\n"
-             "        nu1 { tolerance %r; relTol 0; norm cellMean; }\n"
-             "    }\n" % (u_tol, eta_tol))
-    s2, n = re.subn(r"(?ms)^(PIMPLE\s*\{.*?)^\}", lambda m: m.group(1)
-                    + block + "}", s, count=1)
-    if n != 1:
-        raise RuntimeError("%s: no PIMPLE block" % path)
-    with open(path, "w") as f:
-        f.write(s2)
+    silocase.set_entries(case, "fvSolution", {"PIMPLE": {"residualControl": {
+        "U": {"tolerance": u_tol, "relTol": 0},
+        "nu1": {"tolerance": eta_tol, "relTol": 0,
+                "norm": "cellMean"}}}})
 
 
 def _drop_block(path, name):
