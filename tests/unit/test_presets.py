@@ -88,3 +88,19 @@ def test_two_presets_in_one_case_are_refused(tmp_path):
     with pytest.raises(presets.PresetError, match="includes the presets "
                        "accurate and fast"):
         presets.included(case)
+
+
+def test_the_user_guide_lists_every_silo_dict_entry():
+    """docs/user-guide.md's siloDict table names every entry silodict
+    accepts, and no other."""
+    import re
+    from conftest import ROOT
+    from silofoam import silodict
+    text = open(os.path.join(ROOT, "docs", "user-guide.md")).read()
+    table = text[text.index("### system/siloDict"):
+                 text.index("### Where each numerical choice lives")]
+    listed = set()
+    for row in table.splitlines():
+        if row.startswith("| `"):
+            listed |= set(re.findall(r"`(\w+)`", row.split("|")[1]))
+    assert listed == set(silodict.KEYS)
