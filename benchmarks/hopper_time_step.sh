@@ -130,7 +130,9 @@ EOF
         set_numeric fvSchemes laplacianSchemes/default \
             "Gauss linear uncorrected"
         set_numeric fvSchemes snGradSchemes/default uncorrected ;;
-    notranspose) set_numeric fvSchemes viscousTranspose/type none ;;
+    notranspose)
+        /usr/bin/python3 -c "from silofoam import case
+case.replace_entry('.', 'fvSchemes', 'viscousTranspose', {'type': 'none'})" ;;
     *) echo "$script: unknown variant $v" >&2; exit 2 ;;
     esac
 done

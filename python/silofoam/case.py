@@ -28,7 +28,7 @@ from . import presets
 from .foamdict import FoamDictError, parse, read
 
 __all__ = ["set_preset", "set_numerics", "set_scheme", "set_conical_hopper",
-           "set_entries", "format_entries"]
+           "set_entries", "replace_entry", "format_entries"]
 
 #: the comment above each block set_entries appends
 MARK = "// set by silofoam.case"
@@ -173,6 +173,21 @@ def set_entries(case, file, entries):
         if not text.endswith("\n"):
             text += "\n"
         text += "\n%s\n%s" % (MARK, format_entries(rest))
+    parse(text, base=os.path.dirname(os.path.abspath(path)))
+    _write(path, text)
+
+
+def replace_entry(case, file, key, value):
+    """Replace the top-level entry key of system/<file> as a whole
+    (OpenFOAM's '#remove key', then the new entry, at the end): where
+    set_entries would merge a sub-dictionary, e.g. viscousTranspose
+    { type none; } in place of the preset's model."""
+    path = os.path.join(case, "system", file)
+    with open(path) as f:
+        text = f.read()
+    if not text.endswith("\n"):
+        text += "\n"
+    text += "\n%s\n#remove %s\n%s" % (MARK, key, format_entries({key: value}))
     parse(text, base=os.path.dirname(os.path.abspath(path)))
     _write(path, text)
 

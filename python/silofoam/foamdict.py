@@ -7,7 +7,8 @@ sub-dictionaries, ``//`` and ``/* */`` comments and the FoamFile header.
 A keyword-level ``$name;`` (merge the sub-dictionary ``name`` of an
 enclosing scope) is expanded, and ``#include "file"`` (relative to the
 including file, as OpenFOAM does, with $VAR expanded from the environment)
-merges the file's entries where it stands.  A sub-dictionary given twice
+merges the file's entries where it stands; ``#remove name`` (or a list of
+names) drops entries of its scope.  A sub-dictionary given twice
 merges, as in OpenFOAM's default input mode; other macros and directives (``$var`` values, ``#calc``) are not
 understood, and a file using them is refused with a clear error rather
 than misread.
@@ -145,6 +146,16 @@ def _parse_dict(toks, top, parents=(), base=None):
             inc.pop("FoamFile", None)
             for k, v in inc.items():
                 _merge(out, k, v)
+            continue
+        if key == "#remove":
+            # '#remove name' or '#remove (a b)': entries of this scope
+            tok = next(toks, None)
+            names = _parse_list(toks) if tok == "(" else [tok]
+            for name in names:
+                if not isinstance(name, str) or name in "{}();":
+                    raise FoamDictError("#remove needs a keyword or a list "
+                                        "of keywords")
+                out.pop(name, None)
             continue
         if key.startswith("#"):
             raise FoamDictError("directive %r is not supported here" % key)

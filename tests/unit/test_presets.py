@@ -104,3 +104,23 @@ def test_the_user_guide_lists_every_silo_dict_entry():
         if row.startswith("| `"):
             listed |= set(re.findall(r"`(\w+)`", row.split("|")[1]))
     assert listed == set(silodict.KEYS)
+
+
+def test_replace_entry_drops_the_preset_s_sub_dictionary(tmp_path):
+    """case.replace_entry writes '#remove key' and the new entry:
+    viscousTranspose { type none; } replaces the preset's model as a
+    whole (merged, the none model would refuse the preset's wallTraction);
+    foamdict reads #remove as OpenFOAM does."""
+    import shutil
+    from conftest import ROOT
+    from silofoam import case as silofoam_case
+    case = str(tmp_path / "c")
+    shutil.copytree(os.path.join(ROOT, "tutorials", "silo", "twoOrifice"),
+                    case)
+    silofoam_case.replace_entry(case, "fvSchemes", "viscousTranspose",
+                                {"type": "none"})
+    schemes = presets.case_numerics(case)["fvSchemes"]
+    assert schemes["viscousTranspose"] == {"type": "none"}
+    assert schemes["interpolationSchemes"]["default"] == "linear"
+    assert foamdict.parse("a 1; b { c 2; }\n#remove (a b)\nd 3;\n") == {
+        "d": 3}
