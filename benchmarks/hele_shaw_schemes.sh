@@ -48,9 +48,7 @@ if [ "$F" != 0 ]; then
 _set_block('constant/granularProperties', 'wallFriction',
            'type HeleShaw; F $F;')"
 fi
-set_numeric() { /usr/bin/python3 -m silofoam.case . --set "$@"; }
-set_numeric_scheme() { /usr/bin/python3 -m silofoam.case . --scheme "$1"; }
-set_numeric_scheme "$scheme"
+set_scheme "$scheme"
 for v in "$@"; do
     case $v in
     linear) set_numeric fvSchemes "interpolationSchemes/interpolate(muEff)" \

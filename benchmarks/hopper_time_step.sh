@@ -63,7 +63,6 @@ script=hopper_time_step.sh
 case="$root/benchmarks/_work/$name"
 rm -rf "$case"; mkdir -p "$(dirname "$case")"
 cp -r "$root/tutorials/silo/conicalHopper" "$case"; cd "$case"
-set_numeric() { /usr/bin/python3 -m silofoam.case . --set "$@"; }
 # the tutorial runs at the preset's step: DT over it
 set_numeric controlDict maxDeltaT "$dt"
 set_entry endTime "$tEnd" system/controlDict

@@ -27,7 +27,7 @@ set_entry fillHeight "$fill" system/siloDict
 set_entry endTime "$tEnd" system/controlDict
 set_entry writeInterval "$tEnd" system/controlDict
 set_entry etaMax "$etaMax" constant/transportProperties
-/usr/bin/python3 -m silofoam.case . --scheme viscousLimit
-/usr/bin/python3 -m silofoam.case . --set controlDict maxViscousNo "$visc"
+set_scheme viscousLimit
+set_numeric controlDict maxViscousNo "$visc"
 /usr/bin/python3 -m silofoam.silomesh . > log.silomesh
 run_silo "$name" "$tEnd"

@@ -21,6 +21,13 @@ set_entry() {
     sed -i "s/^\( *\)$1 [^;]*;/\1$1 $2;/" "$3"
 }
 
+# set_numeric FILE KEY[/KEY...] VALUE: one numerical entry of the case
+# in the current folder, over its preset's (silofoam.case --set)
+set_numeric() { /usr/bin/python3 -m silofoam.case . --set "$@"; }
+
+# set_scheme SCHEME: an explicit mesh's numerics (silofoam.case --scheme)
+set_scheme() { /usr/bin/python3 -m silofoam.case . --scheme "$1"; }
+
 # run_silo LABEL END: mesh, fields, the solver from rest to END; prints
 # the wall time and siloFlowRate's Q_hat over t >= min(8, END/2)
 run_silo() {
